@@ -1,0 +1,11 @@
+//! The analytic model: the head moved along the path in time, the chain
+//! placed behind it by root finding, speeds by projection, and exact
+//! board-overlap tests with a time of first contact found by root finding.
+
+mod collision;
+mod head;
+mod model;
+
+pub use self::collision::{first_contact, min_separation, Contact, ContactOptions, PairGap};
+pub use self::head::{HeadError, HeadIntegrator, HeadMotion};
+pub use self::model::{AnalyticModel, ModelError};

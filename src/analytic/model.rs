@@ -1,0 +1,106 @@
+//! `AnalyticModel`: the chain at any instant, and trajectories over a grid
+//! of instants (solved in parallel chunks, each warm-started in time).
+
+use super::{HeadError, HeadMotion};
+use crate::chain::{handle_speeds, solve_chain, ChainError, ChainState};
+use crate::dragon::DragonSpec;
+use crate::numeric::Tolerance;
+use crate::path::Path;
+use crate::units::Second;
+use rayon::prelude::*;
+
+/// Why the analytic model could not produce a state.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ModelError {
+    /// The head cannot be placed.
+    #[error(transparent)]
+    Head(#[from] HeadError),
+    /// The chain cannot be placed behind the head.
+    #[error("at t = {t} s: {source}")]
+    Chain {
+        /// Time (s).
+        t: Second,
+        /// The chain solver's reason.
+        source: ChainError,
+    },
+}
+
+/// The dragon on a path with a moving head.
+#[derive(Debug)]
+pub struct AnalyticModel<'a> {
+    /// The path every handle stays on.
+    pub path: &'a dyn Path,
+    /// The boards.
+    pub dragon: &'a DragonSpec,
+    /// The head's motion.
+    pub head: HeadMotion,
+    /// Accuracy of each handle's path parameter (default: [`Tolerance::default`]).
+    pub tol: Tolerance,
+}
+
+impl<'a> AnalyticModel<'a> {
+    /// A model with the default tolerance.
+    pub fn new(path: &'a dyn Path, dragon: &'a DragonSpec, head: HeadMotion) -> Self {
+        Self {
+            path,
+            dragon,
+            head,
+            tol: Tolerance::default(),
+        }
+    }
+
+    /// Positions and speeds of all handles at `t` (s), warm-started from
+    /// `warm` if given, written into `out`.
+    pub fn state_into(&self, t: Second, warm: Option<&ChainState>, out: &mut ChainState) -> Result<(), ModelError> {
+        self.partial_state_into(t, self.dragon.board_count(), warm, out)
+    }
+
+    /// Like [`Self::state_into`] but only the first `boards` boards (handles
+    /// 0..=boards): enough to test a pair of early boards.
+    pub fn partial_state_into(
+        &self,
+        t: Second,
+        boards: usize,
+        warm: Option<&ChainState>,
+        out: &mut ChainState,
+    ) -> Result<(), ModelError> {
+        let q = self.head.q_at(self.path, t)?;
+        let spacings = &self.dragon.spacings()[..boards];
+        solve_chain(self.path, spacings, q, warm, self.tol, out).map_err(|source| ModelError::Chain { t, source })?;
+        out.t = t;
+        handle_speeds(out, self.head.speed());
+        Ok(())
+    }
+
+    /// The state at `t` (s).
+    pub fn state(&self, t: Second) -> Result<ChainState, ModelError> {
+        let mut st = ChainState::default();
+        self.state_into(t, None, &mut st)?;
+        Ok(st)
+    }
+
+    /// States at every time of `times` (s), in order. Chunks of consecutive
+    /// times are solved in parallel, each warm-started from its previous
+    /// instant; the result does not depend on the number of threads beyond
+    /// round-off of the final Newton step (below 1e-13 m).
+    pub fn trajectory(&self, times: &[Second]) -> Result<Vec<ChainState>, ModelError> {
+        const CHUNK: usize = 16;
+        let chunks: Vec<Result<Vec<ChainState>, ModelError>> = times
+            .par_chunks(CHUNK)
+            .map(|chunk| {
+                let mut states: Vec<ChainState> = Vec::with_capacity(chunk.len());
+                for &t in chunk {
+                    let mut st = ChainState::default();
+                    self.state_into(t, states.last(), &mut st)?;
+                    states.push(st);
+                }
+                Ok(states)
+            })
+            .collect();
+        let mut all = Vec::with_capacity(times.len());
+        for c in chunks {
+            all.extend(c?);
+        }
+        Ok(all)
+    }
+}

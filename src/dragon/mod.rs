@@ -1,0 +1,7 @@
+//! The dragon itself: its boards (plain data) and the rectangles they make.
+
+mod board;
+mod spec;
+
+pub use self::board::{sat_gap, BoardPose};
+pub use self::spec::{BoardSpec, DragonSpec};

@@ -1,0 +1,28 @@
+//! # benchdragon
+//!
+//! Simulates the *bench dragon*: a chain of boards pinned together at
+//! handles, every handle carried along a path (an Archimedean spiral,
+//! turnarounds, formations). Two models of the same motion check each other:
+//! an analytic model (root finding on the path) and a rapier2d engine model.
+//!
+//! ```
+//! use benchdragon::analytic::{AnalyticModel, HeadIntegrator, HeadMotion};
+//! use benchdragon::dragon::DragonSpec;
+//! use benchdragon::path::Spiral;
+//!
+//! let path = Spiral::coil_in(0.55);
+//! let dragon = DragonSpec::contest();
+//! let q0 = path.q_of_theta(32.0 * std::f64::consts::PI);
+//! let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, 300.0);
+//! let model = AnalyticModel::new(&path, &dragon, head);
+//! let state = model.state(60.0).unwrap();
+//! assert!((state.position[0].x - 5.799209).abs() < 1e-6);
+//! ```
+
+pub mod analytic;
+pub mod chain;
+pub mod dragon;
+pub mod engine;
+pub mod numeric;
+pub mod path;
+pub mod units;

@@ -1,0 +1,100 @@
+//! Paths the handles walk along.
+//!
+//! A [`Path`] is a plane curve with a *native parameter* `q` (for a spiral,
+//! ±θ; for lines and arcs, the arc length itself) that increases in the
+//! direction of travel, and an arc-length coordinate `s` (m) that increases
+//! the same way. The chain solver works in `q`, because a spiral point is
+//! cheap from θ and costly from `s`; everything a user sees is in `s`.
+//!
+//! Symbols: θ polar angle (rad), b = p/(2π) spiral constant (m/rad), s arc
+//! length (m), κ curvature (1/m).
+
+mod spiral;
+
+pub use self::spiral::{Spiral, SpiralDirection};
+
+use crate::units::{Meter, PerMeter};
+use nalgebra::{Point2, Vector2};
+
+/// Position and the first two derivatives with respect to the native
+/// parameter `q`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PathSample {
+    /// Point on the path (m).
+    pub point: Point2<f64>,
+    /// dP/dq.
+    pub dp: Vector2<f64>,
+    /// d²P/dq².
+    pub ddp: Vector2<f64>,
+}
+
+impl PathSample {
+    /// Unit tangent in the direction of travel.
+    pub fn tangent(&self) -> Vector2<f64> {
+        self.dp / self.dp.norm()
+    }
+
+    /// Signed curvature (1/m), positive when the path turns left.
+    pub fn curvature(&self) -> PerMeter {
+        let n = self.dp.norm();
+        (self.dp.x * self.ddp.y - self.dp.y * self.ddp.x) / (n * n * n)
+    }
+}
+
+/// A plane curve parameterised by a native parameter `q` and by arc length
+/// `s`, both increasing in the direction of travel.
+pub trait Path: Send + Sync + std::fmt::Debug {
+    /// Domain `[q_min, q_max]` of the native parameter (ends may be infinite).
+    fn q_range(&self) -> (f64, f64);
+    /// Arc length (m) at native parameter `q`; cheap.
+    fn s_of_q(&self, q: f64) -> Meter;
+    /// Native parameter at arc length `s` (m); may iterate. Clamped to the
+    /// domain.
+    fn q_of_s(&self, s: Meter) -> f64;
+    /// Point and derivatives at `q`.
+    fn sample(&self, q: f64) -> PathSample;
+    /// An upper bound of |κ| (1/m) over the parameter interval `[q_lo, q_hi]`.
+    fn curvature_bound(&self, q_lo: f64, q_hi: f64) -> PerMeter;
+
+    /// Domain in arc length (m).
+    fn s_range(&self) -> (Meter, Meter) {
+        let (a, b) = self.q_range();
+        (self.s_of_q(a), self.s_of_q(b))
+    }
+    /// Point at arc length `s` (m).
+    fn point(&self, s: Meter) -> Point2<f64> {
+        self.sample(self.q_of_s(s)).point
+    }
+    /// Unit tangent at arc length `s` (m), in the direction of travel.
+    fn tangent(&self, s: Meter) -> Vector2<f64> {
+        self.sample(self.q_of_s(s)).tangent()
+    }
+    /// Signed curvature (1/m) at arc length `s` (m).
+    fn curvature(&self, s: Meter) -> PerMeter {
+        self.sample(self.q_of_s(s)).curvature()
+    }
+    /// Native parameter of the path point nearest to `p`, searched by Newton's
+    /// method on the squared distance from the hint `q_hint`. Returns `None`
+    /// when the search leaves the domain or does not converge in 50 steps.
+    fn nearest_q(&self, p: Point2<f64>, q_hint: f64) -> Option<f64> {
+        let (lo, hi) = self.q_range();
+        let mut q = q_hint.clamp(lo, hi);
+        for _ in 0..50 {
+            let smp = self.sample(q);
+            let r = smp.point - p;
+            let g = r.dot(&smp.dp);
+            let h = smp.dp.norm_squared() + r.dot(&smp.ddp);
+            let step = if h > 0.0 { g / h } else { g / smp.dp.norm_squared() };
+            let next = (q - step).clamp(lo, hi);
+            if (next - q).abs() <= 1e-15 * (1.0 + q.abs()) {
+                return Some(next);
+            }
+            q = next;
+        }
+        None
+    }
+    /// Distance (m) from `p` to the path, searched near `q_hint`.
+    fn distance_to(&self, p: Point2<f64>, q_hint: f64) -> Option<Meter> {
+        self.nearest_q(p, q_hint).map(|q| (self.sample(q).point - p).norm())
+    }
+}
