@@ -21,8 +21,12 @@
 
 pub mod analytic;
 pub mod chain;
+pub mod cli;
 pub mod dragon;
 pub mod engine;
 pub mod numeric;
+pub mod output;
 pub mod path;
+pub mod run;
+pub mod scene;
 pub mod units;

@@ -1,0 +1,79 @@
+//! Writes a report's files into `OUT/<scene stem>/`, all or nothing: the
+//! files are written into a temporary folder inside `OUT`, which is renamed
+//! into place only when every file is complete.
+
+use super::{contact_workbook, summary_json, trajectory_csv, trajectory_workbook, Report};
+use crate::scene::Labels;
+use std::path::{Path, PathBuf};
+
+/// Why the output could not be written.
+#[derive(Debug, thiserror::Error)]
+pub enum OutputError {
+    /// A file-system operation failed.
+    #[error("{path}: {source}")]
+    Io {
+        /// The path involved.
+        path: PathBuf,
+        /// The reason.
+        source: std::io::Error,
+    },
+    /// The CSV writer failed.
+    #[error("trajectory.csv: {0}")]
+    Csv(#[from] csv::Error),
+    /// The workbook writer failed.
+    #[error("workbook: {0}")]
+    Xlsx(#[from] rust_xlsxwriter::XlsxError),
+}
+
+fn io(path: &Path) -> impl FnOnce(std::io::Error) -> OutputError + '_ {
+    move |source| OutputError::Io {
+        path: path.to_path_buf(),
+        source,
+    }
+}
+
+/// The files of a report as (name, bytes).
+pub fn report_files(report: &Report, labels: Labels) -> Result<Vec<(String, Vec<u8>)>, OutputError> {
+    let mut files = Vec::new();
+    if report.outputs.trajectory_csv {
+        files.push(("trajectory.csv".to_string(), trajectory_csv(report)?));
+    }
+    if let Some(stem) = &report.outputs.xlsx {
+        let bytes = match &report.contact {
+            Some(c) => contact_workbook(&report.dragon, &c.state, labels)?,
+            None => trajectory_workbook(report, labels)?,
+        };
+        files.push((format!("{stem}.xlsx"), bytes));
+    }
+    let mut json = serde_json::to_vec_pretty(&summary_json(report)).expect("JSON values always serialise");
+    json.push(b'\n');
+    files.push(("summary.json".to_string(), json));
+    Ok(files)
+}
+
+/// Writes `files` as the folder `out/<name>`, replacing an older one.
+/// Returns the folder.
+pub fn write_report(out: &Path, name: &str, files: &[(String, Vec<u8>)]) -> Result<PathBuf, OutputError> {
+    std::fs::create_dir_all(out).map_err(io(out))?;
+    let tmp = tempfile::Builder::new()
+        .prefix(&format!(".{name}.partial-"))
+        .tempdir_in(out)
+        .map_err(io(out))?;
+    for (file, bytes) in files {
+        let p = tmp.path().join(file);
+        std::fs::write(&p, bytes).map_err(io(&p))?;
+    }
+    let dest = out.join(name);
+    if dest.exists() {
+        std::fs::remove_dir_all(&dest).map_err(io(&dest))?;
+    }
+    let kept = tmp.keep();
+    std::fs::rename(&kept, &dest).map_err(|source| {
+        let _ = std::fs::remove_dir_all(&kept);
+        OutputError::Io {
+            path: dest.clone(),
+            source,
+        }
+    })?;
+    Ok(dest)
+}

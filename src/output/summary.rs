@@ -1,0 +1,75 @@
+//! The JSON summary of a run and the human summary table.
+
+use super::Report;
+use serde_json::{json, Map, Value};
+use std::fmt::Write as _;
+
+/// The summary as JSON: `scene`, `study`, `model`, `report` rows and, for a
+/// contact study, `collision_time` (s) and `colliding_boards` (from 1).
+pub fn summary_json(report: &Report) -> Value {
+    let mut m = Map::new();
+    m.insert("scene".into(), json!(report.scene));
+    m.insert("name".into(), json!(report.name));
+    m.insert("study".into(), json!(report.study));
+    m.insert("model".into(), json!(report.model));
+    m.insert("samples".into(), json!(report.states.len()));
+    m.insert("handles".into(), json!(report.dragon.handle_count()));
+    m.insert("report".into(), json!(report.rows));
+    if report.study == "first_contact" {
+        match &report.contact {
+            Some(c) => {
+                m.insert("collision_time".into(), json!(c.time));
+                m.insert("colliding_boards".into(), json!([c.boards.0, c.boards.1]));
+            }
+            None => {
+                m.insert("collision_time".into(), Value::Null);
+                m.insert("colliding_boards".into(), Value::Null);
+            }
+        }
+    }
+    for (k, v) in &report.figures {
+        m.insert(k.clone(), v.clone());
+    }
+    Value::Object(m)
+}
+
+/// A plain-text summary for people (written to stderr by the CLI).
+pub fn human_summary(report: &Report) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "{} [{}; {} model; {} samples × {} handles]",
+        report.scene,
+        report.study,
+        report.model,
+        report.states.len(),
+        report.dragon.handle_count()
+    );
+    if let Some(c) = &report.contact {
+        let _ = writeln!(
+            s,
+            "  first contact at t = {:.9} s between boards {} and {}",
+            c.time, c.boards.0, c.boards.1
+        );
+    } else if report.study == "first_contact" {
+        let _ = writeln!(s, "  no contact within the time span");
+    }
+    for (k, v) in &report.figures {
+        let _ = writeln!(s, "  {k} = {v}");
+    }
+    if !report.rows.is_empty() {
+        let _ = writeln!(
+            s,
+            "  {:>10} {:<14} {:>13} {:>13} {:>11}",
+            "t (s)", "handle", "x (m)", "y (m)", "speed (m/s)"
+        );
+        for r in &report.rows {
+            let _ = writeln!(
+                s,
+                "  {:>10.6} {:<14} {:>13.6} {:>13.6} {:>11.6}",
+                r.t, r.name, r.x, r.y, r.speed
+            );
+        }
+    }
+    s
+}

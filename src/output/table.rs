@@ -1,0 +1,78 @@
+//! `Report`: what a scene run produced, shared by every writer.
+
+use crate::chain::ChainState;
+use crate::dragon::DragonSpec;
+use crate::scene::{OutputConfig, Scene};
+use crate::units::{Meter, MeterPerSecond, Second};
+use serde::Serialize;
+
+/// One summary row: a handle at a time.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ReportRow {
+    /// Time (s).
+    pub t: Second,
+    /// Handle index (0 = head front).
+    pub handle: usize,
+    /// Handle name ("head", "body 1", …, "tail (rear)").
+    pub name: String,
+    /// x (m).
+    pub x: Meter,
+    /// y (m).
+    pub y: Meter,
+    /// Speed (m/s).
+    pub speed: MeterPerSecond,
+}
+
+/// The first contact of a contact study.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ContactReport {
+    /// Time (s).
+    pub time: Second,
+    /// The touching boards, numbered from 1 (head board = 1).
+    pub boards: (usize, usize),
+    /// All handles at that time.
+    pub state: ChainState,
+}
+
+/// The results of one scene.
+#[derive(Clone, Debug)]
+pub struct Report {
+    /// Scene file stem (the output folder's name).
+    pub scene: String,
+    /// Scene title.
+    pub name: String,
+    /// Study kind.
+    pub study: &'static str,
+    /// Model that produced it: `analytic` or `engine`.
+    pub model: &'static str,
+    /// The boards (for handle names).
+    pub dragon: DragonSpec,
+    /// All handles at every sample.
+    pub states: Vec<ChainState>,
+    /// Summary rows.
+    pub rows: Vec<ReportRow>,
+    /// First contact, for contact studies.
+    pub contact: Option<ContactReport>,
+    /// Study figures beyond the rows (name, value), e.g. `min_pitch`.
+    pub figures: Vec<(String, serde_json::Value)>,
+    /// What to write.
+    pub outputs: OutputConfig,
+}
+
+impl Report {
+    /// An empty report for `scene`.
+    pub fn new(scene: &Scene, model: &'static str) -> Self {
+        Self {
+            scene: scene.stem.clone(),
+            name: scene.name.clone(),
+            study: scene.study.kind(),
+            model,
+            dragon: scene.dragon.clone(),
+            states: Vec::new(),
+            rows: Vec::new(),
+            contact: None,
+            figures: Vec::new(),
+            outputs: scene.outputs.clone(),
+        }
+    }
+}

@@ -1,0 +1,100 @@
+//! Runs a checked [`Scene`] with the analytic model and gathers a
+//! [`Report`] for the writers. Errors that come from the scene's values
+//! (a head that reaches the path's end, a start the dragon cannot trail
+//! behind) are reported against the scene field that caused them.
+
+use crate::analytic::{first_contact, AnalyticModel, ContactOptions, HeadError, HeadMotion, ModelError};
+use crate::chain::{ChainError, ChainState};
+use crate::output::{ContactReport, Report, ReportRow};
+use crate::scene::{Scene, SceneError, Study};
+
+/// Runs `scene` with the analytic model.
+pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
+    let (t_min, t_max) = (scene.times[0], scene.t_end);
+    let head = HeadMotion::new(
+        scene.path.as_ref(),
+        scene.head_q0,
+        scene.head_speed,
+        scene.integrator,
+        t_min,
+        t_max,
+    );
+    let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head);
+    // The dragon must fit behind its start before anything else.
+    model.state(t_min).map_err(|e| model_error(scene, e))?;
+    let mut report = Report::new(scene, "analytic");
+    match &scene.study {
+        Study::Trajectory { report_times, .. } => {
+            report.states = model.trajectory(&scene.times).map_err(|e| model_error(scene, e))?;
+            for &t in report_times {
+                let st = model.state(t).map_err(|e| model_error(scene, e))?;
+                report.rows.extend(rows_at(scene, &st));
+            }
+        }
+        Study::FirstContact { .. } => {
+            let opts = ContactOptions {
+                t_start: t_min,
+                t_end: t_max,
+                ..ContactOptions::default()
+            };
+            let contact = first_contact(&model, opts).map_err(|e| model_error(scene, e))?;
+            let t_stop = contact.as_ref().map_or(t_max, |c| c.time);
+            let times: Vec<f64> = scene.times.iter().copied().filter(|&t| t < t_stop).collect();
+            report.states = model.trajectory(&times).map_err(|e| model_error(scene, e))?;
+            if let Some(c) = contact {
+                report.rows.extend(rows_at(scene, &c.state));
+                report.states.push(c.state.clone());
+                report.contact = Some(ContactReport {
+                    time: c.time,
+                    boards: (c.boards.0 + 1, c.boards.1 + 1),
+                    state: c.state,
+                });
+            }
+        }
+    }
+    Ok(report)
+}
+
+/// Summary rows of the scene's report handles at one state.
+pub fn rows_at(scene: &Scene, st: &ChainState) -> Vec<ReportRow> {
+    scene
+        .study
+        .report_handles()
+        .iter()
+        .map(|&h| ReportRow {
+            t: st.t,
+            handle: h,
+            name: scene.dragon.handle_name_en(h),
+            x: st.position[h].x,
+            y: st.position[h].y,
+            speed: st.speed[h],
+        })
+        .collect()
+}
+
+/// A model failure in the scene's terms.
+pub fn model_error(scene: &Scene, e: ModelError) -> SceneError {
+    match e {
+        ModelError::Head(HeadError::LeavesPath { t, t_end, .. }) => scene.error(
+            "time.end",
+            format!(
+                "the head reaches the end of the path (the spiral's centre) at t = {t_end:.6} s, \
+                 but the scene needs it at t = {t:.6} s; end the time span earlier"
+            ),
+        ),
+        ModelError::Chain {
+            t,
+            source: ChainError::PathTooShort { handle, .. },
+        } => scene.error(
+            "head.start",
+            format!(
+                "the dragon cannot trail behind the head at t = {t} s: handle {handle} ({}) falls off the start \
+                 of the path; start the head farther along",
+                scene.dragon.handle_name_en(handle)
+            ),
+        ),
+        ModelError::Chain { t, source } => {
+            scene.error("path", format!("at t = {t} s the chain cannot be placed: {source}"))
+        }
+    }
+}

@@ -1,0 +1,225 @@
+//! The scene file's schema, as serde reads it (unknown fields are errors).
+//!
+//! Every number is SI: metres, seconds, metres per second, radians.
+
+use crate::analytic::HeadIntegrator;
+use crate::dragon::BoardSpec;
+use crate::path::SpiralDirection;
+use serde::{Deserialize, Serialize};
+
+/// A whole scene file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename = "Scene")]
+pub struct SceneConfig {
+    /// Free-text title shown in summaries (default: the file stem).
+    #[serde(default)]
+    pub name: Option<String>,
+    /// The boards (default: the contest's dragon).
+    #[serde(default)]
+    pub dragon: DragonConfig,
+    /// The path every handle walks.
+    pub path: PathConfig,
+    /// The head's motion.
+    pub head: HeadConfig,
+    /// Time span and sample step.
+    pub time: TimeConfig,
+    /// What to compute.
+    pub study: StudyConfig,
+    /// What to write.
+    #[serde(default)]
+    pub outputs: OutputConfig,
+}
+
+/// The dragon's boards.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum DragonConfig {
+    /// A head board, `body_count` body boards and a tail board, all of one
+    /// width and hole offset.
+    Standard {
+        /// Head board length (m) (default: `3.41`).
+        #[serde(default = "default_head_length")]
+        head_length: f64,
+        /// Body board length (m) (default: `2.20`).
+        #[serde(default = "default_body_length")]
+        body_length: f64,
+        /// Tail board length (m) (default: `2.20`).
+        #[serde(default = "default_body_length")]
+        tail_length: f64,
+        /// Number of body boards (default: `221`).
+        #[serde(default = "default_body_count")]
+        body_count: usize,
+        /// Width of every board (m) (default: `0.30`).
+        #[serde(default = "default_width")]
+        width: f64,
+        /// Distance from each board end to its hole centre (m) (default: `0.275`).
+        #[serde(default = "default_hole_offset")]
+        hole_offset: f64,
+    },
+    /// An explicit list of boards, front to back.
+    Boards(Vec<BoardSpec>),
+}
+
+fn default_head_length() -> f64 {
+    3.41
+}
+fn default_body_length() -> f64 {
+    2.20
+}
+fn default_body_count() -> usize {
+    221
+}
+fn default_width() -> f64 {
+    0.30
+}
+fn default_hole_offset() -> f64 {
+    0.275
+}
+
+impl Default for DragonConfig {
+    fn default() -> Self {
+        Self::Standard {
+            head_length: default_head_length(),
+            body_length: default_body_length(),
+            tail_length: default_body_length(),
+            body_count: default_body_count(),
+            width: default_width(),
+            hole_offset: default_hole_offset(),
+        }
+    }
+}
+
+/// The path.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum PathConfig {
+    /// Archimedean spiral r = b·θ, b = pitch/(2π).
+    Spiral {
+        /// Distance between turns (m), > 0.
+        pitch: f64,
+        /// Direction of travel (default: `Inward`, clockwise).
+        #[serde(default = "default_direction")]
+        direction: SpiralDirection,
+        /// Rotation about the centre (rad) (default: `0.0`).
+        #[serde(default)]
+        rotation: f64,
+        /// Mirror in the x axis before rotating (default: `false`).
+        #[serde(default)]
+        mirrored: bool,
+    },
+}
+
+fn default_direction() -> SpiralDirection {
+    SpiralDirection::Inward
+}
+
+/// Where the head's front handle is at t = 0.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum HeadStart {
+    /// On turn `n` of a spiral: θ = 2π·n (the contest's start is `Turn(16.0)`).
+    Turn(f64),
+    /// At polar angle θ (rad) of a spiral.
+    Theta(f64),
+    /// At arc-length coordinate s (m) of the path.
+    ArcLength(f64),
+    /// At the path point (x, y) (m); must lie on the path within 1e-6 m.
+    Point(f64, f64),
+}
+
+/// The head's motion.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HeadConfig {
+    /// Constant speed of the head's front handle along the path (m/s) (default: `1.0`).
+    #[serde(default = "default_speed")]
+    pub speed: f64,
+    /// Position at t = 0.
+    pub start: HeadStart,
+    /// How the head's position in time is computed (default: `ClosedForm`).
+    #[serde(default = "default_integrator")]
+    pub integrator: HeadIntegrator,
+}
+
+fn default_speed() -> f64 {
+    1.0
+}
+fn default_integrator() -> HeadIntegrator {
+    HeadIntegrator::ClosedForm
+}
+
+/// Time span (s) and sample step (s).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TimeConfig {
+    /// First sample (s).
+    pub start: f64,
+    /// Last sample (s); for a contact study, the end of the search.
+    pub end: f64,
+    /// Sample step (s) (default: `1.0`).
+    #[serde(default = "default_step")]
+    pub step: f64,
+}
+
+fn default_step() -> f64 {
+    1.0
+}
+
+/// What to compute.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum StudyConfig {
+    /// Positions and speeds of all handles at every sample.
+    Trajectory {
+        /// Times (s) shown in the summary (default: none).
+        #[serde(default)]
+        report_times: Vec<f64>,
+        /// Handles shown in the summary (default: head, body 1, 51, 101,
+        /// 151, 201 and the tail's rear handle).
+        #[serde(default)]
+        report_handles: Option<Vec<usize>>,
+    },
+    /// Coil until two boards first touch; report the instant and the pair.
+    FirstContact {
+        /// Handles shown in the summary (default as for `Trajectory`).
+        #[serde(default)]
+        report_handles: Option<Vec<usize>>,
+    },
+}
+
+/// Language of the contest tables' labels.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+pub enum Labels {
+    /// "head x (m)", "body 1 x (m)", … (default).
+    #[default]
+    #[serde(alias = "en")]
+    En,
+    /// The contest's own: "龙头x (m)", "第1节龙身x (m)", …
+    #[serde(alias = "zh")]
+    Zh,
+}
+
+/// What to write.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OutputConfig {
+    /// Write `trajectory.csv` (default: `true`).
+    #[serde(default = "default_true")]
+    pub trajectory_csv: bool,
+    /// File stem of the contest workbook, e.g. `"result1"` (default: none).
+    #[serde(default)]
+    pub xlsx: Option<String>,
+    /// Label language of the workbook (default: `En`; `--labels` overrides).
+    #[serde(default)]
+    pub labels: Labels,
+}
+
+fn default_true() -> bool {
+    true
+}
+
+impl Default for OutputConfig {
+    fn default() -> Self {
+        Self {
+            trajectory_csv: true,
+            xlsx: None,
+            labels: Labels::En,
+        }
+    }
+}

@@ -1,0 +1,417 @@
+//! From a parsed [`SceneConfig`] to a checked, runnable [`Scene`].
+//!
+//! Every rejection names the file, the line and the field.
+
+use super::config::{DragonConfig, HeadStart, OutputConfig, PathConfig, SceneConfig, StudyConfig};
+use super::locate_field;
+use crate::analytic::HeadIntegrator;
+use crate::dragon::{BoardSpec, DragonSpec};
+use crate::path::{Path, Spiral};
+use crate::units::{MeterPerSecond, Second};
+use std::fmt;
+use std::path::Path as FsPath;
+
+/// Largest number of samples × handles a scene may ask for.
+pub const MAX_TABLE_CELLS: usize = 50_000_000;
+/// Largest number of boards.
+pub const MAX_BOARDS: usize = 100_000;
+
+/// A scene that could not be loaded, with where in the file.
+#[derive(Debug, thiserror::Error)]
+pub enum SceneError {
+    /// The file could not be read.
+    #[error("{file}: cannot read the scene: {source}")]
+    Io {
+        /// The file.
+        file: String,
+        /// The reason.
+        source: std::io::Error,
+    },
+    /// RON syntax, an unknown or missing field, or a value of the wrong type.
+    #[error("{file}:{line}:{col}: {message}")]
+    Syntax {
+        /// The file.
+        file: String,
+        /// 1-based line.
+        line: usize,
+        /// 1-based column.
+        col: usize,
+        /// What the RON reader said.
+        message: String,
+    },
+    /// A well-formed value the models cannot use.
+    #[error("{file}:{}: field `{field}`: {message}", line.map_or("?".to_string(), |l| l.to_string()))]
+    Invalid {
+        /// The file.
+        file: String,
+        /// 1-based line of the field, if found.
+        line: Option<usize>,
+        /// Dotted field path, e.g. `path.pitch`.
+        field: String,
+        /// What is wrong, in the user's terms.
+        message: String,
+    },
+}
+
+/// The study a scene asks for, checked.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Study {
+    /// Positions and speeds at every sample.
+    Trajectory {
+        /// Times (s) for the summary.
+        report_times: Vec<Second>,
+        /// Handles for the summary.
+        report_handles: Vec<usize>,
+    },
+    /// The first contact of two non-neighbour boards.
+    FirstContact {
+        /// Handles for the summary.
+        report_handles: Vec<usize>,
+    },
+}
+
+impl Study {
+    /// Short name used in summaries: `trajectory`, `first_contact`.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Study::Trajectory { .. } => "trajectory",
+            Study::FirstContact { .. } => "first_contact",
+        }
+    }
+    /// Handles shown in summaries.
+    pub fn report_handles(&self) -> &[usize] {
+        match self {
+            Study::Trajectory { report_handles, .. } | Study::FirstContact { report_handles } => report_handles,
+        }
+    }
+}
+
+/// A loaded and checked scene.
+#[derive(Debug)]
+pub struct Scene {
+    /// The file it came from (as given).
+    pub file: String,
+    /// The file stem, used for the output folder.
+    pub stem: String,
+    /// The scene's text, kept to name lines in later errors.
+    pub source: String,
+    /// Title.
+    pub name: String,
+    /// The boards.
+    pub dragon: DragonSpec,
+    /// The path.
+    pub path: Box<dyn Path>,
+    /// Native path parameter of the head at t = 0.
+    pub head_q0: f64,
+    /// Head speed (m/s).
+    pub head_speed: MeterPerSecond,
+    /// Head integrator.
+    pub integrator: HeadIntegrator,
+    /// Sample times (s), ascending.
+    pub times: Vec<Second>,
+    /// End of the time span (s).
+    pub t_end: Second,
+    /// The study.
+    pub study: Study,
+    /// What to write.
+    pub outputs: OutputConfig,
+}
+
+impl Scene {
+    /// An error about `field` of this scene, with its line.
+    pub fn error(&self, field: &str, message: impl fmt::Display) -> SceneError {
+        invalid(&self.file, &self.source, field, message)
+    }
+}
+
+fn invalid(file: &str, source: &str, field: &str, message: impl fmt::Display) -> SceneError {
+    SceneError::Invalid {
+        file: file.to_string(),
+        line: locate_field(source, field),
+        field: field.to_string(),
+        message: message.to_string(),
+    }
+}
+
+/// Reads and checks the scene file at `file`.
+pub fn load_scene(file: &FsPath) -> Result<Scene, SceneError> {
+    let name = file.display().to_string();
+    let source = std::fs::read_to_string(file).map_err(|source| SceneError::Io {
+        file: name.clone(),
+        source,
+    })?;
+    parse_scene(&source, &name)
+}
+
+/// Parses and checks scene text; `file` names it in errors. Optional
+/// fields may be written bare (`xlsx: "result1"`) or as `Some(..)`.
+pub fn parse_scene(source: &str, file: &str) -> Result<Scene, SceneError> {
+    let options = ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
+    let config: SceneConfig = options.from_str(source).map_err(|e| SceneError::Syntax {
+        file: file.to_string(),
+        line: e.span.start.line,
+        col: e.span.start.col,
+        message: e.code.to_string(),
+    })?;
+    Checker { file, source }.scene(config)
+}
+
+struct Checker<'a> {
+    file: &'a str,
+    source: &'a str,
+}
+
+impl Checker<'_> {
+    fn err(&self, field: &str, message: impl fmt::Display) -> SceneError {
+        invalid(self.file, self.source, field, message)
+    }
+
+    /// `value` must be finite and satisfy `ok`, else `what` is the complaint.
+    fn num(&self, field: &str, value: f64, ok: bool, what: &str) -> Result<f64, SceneError> {
+        if !value.is_finite() {
+            return Err(self.err(field, format!("must be a finite number, got {value}")));
+        }
+        if !ok {
+            return Err(self.err(field, format!("{what}, got {value}")));
+        }
+        Ok(value)
+    }
+
+    fn scene(&self, c: SceneConfig) -> Result<Scene, SceneError> {
+        let dragon = self.dragon(&c.dragon)?;
+        let path = self.path(&c.path)?;
+        let speed = self.num("head.speed", c.head.speed, c.head.speed > 0.0, "must be > 0 m/s")?;
+        let head_q0 = self.head_start(&c.path, path.as_ref(), c.head.start)?;
+        let t = &c.time;
+        let start = self.num("time.start", t.start, true, "")?;
+        let end = self.num("time.end", t.end, t.end >= t.start, "must not be before time.start")?;
+        let step = self.num("time.step", t.step, t.step > 0.0, "must be > 0 s")?;
+        let count = ((end - start) / step + 1e-9).floor() + 1.0;
+        if count * dragon.handle_count() as f64 > MAX_TABLE_CELLS as f64 {
+            return Err(self.err(
+                "time.step",
+                format!(
+                    "{count} samples × {} handles exceeds the limit of {MAX_TABLE_CELLS} table cells",
+                    dragon.handle_count()
+                ),
+            ));
+        }
+        let mut times: Vec<f64> = (0..count as usize).map(|k| start + k as f64 * step).collect();
+        if times.last().is_some_and(|&l| end - l > 1e-9 * step) {
+            times.push(end);
+        }
+        if let HeadIntegrator::Rk4 { step: h } = c.head.integrator {
+            self.num("head.integrator", h, h > 0.0, "the RK4 step must be > 0 s")?;
+            let n = (end.abs().max(start.abs())) / h;
+            if n > 1e8 {
+                return Err(self.err(
+                    "head.integrator",
+                    format!("the RK4 step {h} s needs {n:.3e} steps; at most 1e8"),
+                ));
+            }
+        }
+        let handles = |given: &Option<Vec<usize>>, field: &str| -> Result<Vec<usize>, SceneError> {
+            let n = dragon.handle_count();
+            let list = given.clone().unwrap_or_else(|| {
+                let mut v: Vec<usize> = [0, 1, 51, 101, 151, 201].into_iter().filter(|&h| h < n - 1).collect();
+                v.push(n - 1);
+                v
+            });
+            if let Some(&bad) = list.iter().find(|&&h| h >= n) {
+                return Err(self.err(
+                    field,
+                    format!("handle {bad} does not exist: the dragon has handles 0..={}", n - 1),
+                ));
+            }
+            Ok(list)
+        };
+        let study = match &c.study {
+            StudyConfig::Trajectory {
+                report_times,
+                report_handles,
+            } => {
+                for &rt in report_times {
+                    self.num(
+                        "study.report_times",
+                        rt,
+                        rt >= start && rt <= end,
+                        &format!("report times must lie in time.start..=time.end = {start}..={end}"),
+                    )?;
+                }
+                Study::Trajectory {
+                    report_times: report_times.clone(),
+                    report_handles: handles(report_handles, "study.report_handles")?,
+                }
+            }
+            StudyConfig::FirstContact { report_handles } => Study::FirstContact {
+                report_handles: handles(report_handles, "study.report_handles")?,
+            },
+        };
+        if let Some(x) = &c.outputs.xlsx {
+            if x.is_empty() || x.contains(['/', '\\']) || x.starts_with('.') {
+                return Err(self.err(
+                    "outputs.xlsx",
+                    format!("must be a plain file stem such as \"result1\", got {x:?}"),
+                ));
+            }
+        }
+        let stem = FsPath::new(self.file)
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "scene".into());
+        Ok(Scene {
+            file: self.file.to_string(),
+            name: c.name.clone().unwrap_or_else(|| stem.clone()),
+            stem,
+            source: self.source.to_string(),
+            dragon,
+            path,
+            head_q0,
+            head_speed: speed,
+            integrator: c.head.integrator,
+            times,
+            t_end: end,
+            study,
+            outputs: c.outputs.clone(),
+        })
+    }
+
+    fn dragon(&self, d: &DragonConfig) -> Result<DragonSpec, SceneError> {
+        let boards: Vec<BoardSpec> = match d {
+            DragonConfig::Standard {
+                head_length,
+                body_length,
+                tail_length,
+                body_count,
+                width,
+                hole_offset,
+            } => {
+                if body_count + 2 > MAX_BOARDS {
+                    return Err(self.err(
+                        "dragon.body_count",
+                        format!("{body_count} boards; at most {}", MAX_BOARDS - 2),
+                    ));
+                }
+                let w = self.num("dragon.width", *width, *width > 0.0, "must be > 0 m")?;
+                let h = self.num("dragon.hole_offset", *hole_offset, *hole_offset >= 0.0, "must be ≥ 0 m")?;
+                for (field, len) in [
+                    ("dragon.head_length", head_length),
+                    ("dragon.body_length", body_length),
+                    ("dragon.tail_length", tail_length),
+                ] {
+                    self.num(
+                        field,
+                        *len,
+                        *len > 2.0 * h,
+                        &format!(
+                            "must exceed twice the hole offset ({} m), so that the handle spacing is > 0",
+                            2.0 * h
+                        ),
+                    )?;
+                }
+                return Ok(DragonSpec::standard(
+                    *head_length,
+                    *body_length,
+                    *tail_length,
+                    *body_count,
+                    w,
+                    h,
+                ));
+            }
+            DragonConfig::Boards(list) => list.clone(),
+        };
+        if boards.is_empty() || boards.len() > MAX_BOARDS {
+            return Err(self.err("dragon", format!("needs 1..={MAX_BOARDS} boards, got {}", boards.len())));
+        }
+        for (k, b) in boards.iter().enumerate() {
+            let f = |name: &str| format!("dragon.{name}");
+            let ctx = format!("board {} ", k + 1);
+            self.num(
+                &f("width"),
+                b.width,
+                b.width > 0.0,
+                &format!("{ctx}width must be > 0 m"),
+            )?;
+            self.num(
+                &f("hole_offset"),
+                b.hole_offset,
+                b.hole_offset >= 0.0,
+                &format!("{ctx}hole offset must be ≥ 0 m"),
+            )?;
+            self.num(
+                &f("length"),
+                b.length,
+                b.spacing() > 0.0,
+                &format!("{ctx}length must exceed twice its hole offset, so that the handle spacing is > 0"),
+            )?;
+        }
+        Ok(DragonSpec::new(boards))
+    }
+
+    fn path(&self, p: &PathConfig) -> Result<Box<dyn Path>, SceneError> {
+        match p {
+            PathConfig::Spiral {
+                pitch,
+                direction,
+                rotation,
+                mirrored,
+            } => {
+                self.num("path.pitch", *pitch, *pitch > 0.0, "the pitch must be > 0 m")?;
+                self.num("path.rotation", *rotation, true, "")?;
+                Ok(Box::new(Spiral::new(*pitch, *direction, *rotation, *mirrored)))
+            }
+        }
+    }
+
+    fn head_start(&self, cfg: &PathConfig, path: &dyn Path, start: HeadStart) -> Result<f64, SceneError> {
+        let field = "head.start";
+        let spiral = match cfg {
+            PathConfig::Spiral {
+                pitch,
+                direction,
+                rotation,
+                mirrored,
+            } => Some(Spiral::new(*pitch, *direction, *rotation, *mirrored)),
+        };
+        let theta = |th: f64| -> Result<f64, SceneError> {
+            let sp = spiral
+                .as_ref()
+                .ok_or_else(|| self.err(field, "Turn and Theta need a spiral path; use ArcLength or Point"))?;
+            self.num(field, th, th >= 0.0, "the polar angle must be ≥ 0 rad")?;
+            Ok(sp.q_of_theta(th))
+        };
+        match start {
+            HeadStart::Turn(n) => {
+                self.num(field, n, n >= 0.0, "the turn number must be ≥ 0")?;
+                theta(2.0 * std::f64::consts::PI * n)
+            }
+            HeadStart::Theta(th) => theta(th),
+            HeadStart::ArcLength(s) => {
+                let (lo, hi) = path.s_range();
+                self.num(
+                    field,
+                    s,
+                    s >= lo && s <= hi,
+                    &format!("the arc length must lie on the path, {lo}..={hi} m"),
+                )?;
+                Ok(path.q_of_s(s))
+            }
+            HeadStart::Point(x, y) => {
+                self.num(field, x, true, "")?;
+                self.num(field, y, true, "")?;
+                let p = nalgebra::Point2::new(x, y);
+                let q = match &spiral {
+                    Some(sp) => sp.theta_of_point(p, 1e-6).map(|th| sp.q_of_theta(th)),
+                    None => path.nearest_q(p, path.q_of_s(0.0)),
+                };
+                match q {
+                    Some(q) if (path.sample(q).point - p).norm() <= 1e-6 => Ok(q),
+                    _ => Err(self.err(
+                        field,
+                        format!("the point ({x}, {y}) is not on the path (within 1e-6 m)"),
+                    )),
+                }
+            }
+        }
+    }
+}
