@@ -1,0 +1,175 @@
+//! The command line, driven through the binary: good runs write whole
+//! output folders; bad input gives an error naming file, line and field, a
+//! non-zero exit, no panic and no files.
+
+use assert_cmd::cargo::cargo_bin_cmd;
+use calamine::{open_workbook, Data, Reader, Xlsx};
+use predicates::prelude::*;
+use std::path::Path;
+
+/// A small dragon (5 boards) on the contest spiral: quick to run.
+const TINY: &str = r#"
+Scene(
+    name: "tiny",
+    dragon: Standard(body_count: 3),
+    path: Spiral(pitch: 0.55),
+    head: (speed: 1.0, start: Turn(16.0)),
+    time: (start: 0.0, end: 10.0, step: 1.0),
+    study: Trajectory(report_times: [0.0, 10.0]),
+    outputs: (trajectory_csv: true, xlsx: "result1"),
+)
+"#;
+
+fn write_scene(dir: &Path, name: &str, text: &str) -> std::path::PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// Runs `benchdragon run` on `text` and expects failure with `needles` in stderr.
+fn fails_with(text: &str, needles: &[&str]) {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write_scene(dir.path(), "bad.ron", text);
+    let out = dir.path().join("out");
+    let mut assert = cargo_bin_cmd!("benchdragon")
+        .args(["run", scene.to_str().unwrap(), "--out", out.to_str().unwrap()])
+        .assert()
+        .failure()
+        .code(1)
+        .stderr(predicate::str::contains("panicked").not())
+        .stderr(predicate::str::contains("bad.ron"));
+    for n in needles {
+        assert = assert.stderr(predicate::str::contains(*n));
+    }
+    let left: Vec<_> = std::fs::read_dir(&out).map(|d| d.collect()).unwrap_or_default();
+    assert!(left.is_empty(), "a failed run left files in --out: {left:?}");
+}
+
+#[test]
+fn a_tiny_scene_writes_csv_workbook_and_summary() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write_scene(dir.path(), "tiny.ron", TINY);
+    let out = dir.path().join("out");
+    let output = cargo_bin_cmd!("benchdragon")
+        .args(["run", scene.to_str().unwrap(), "--out", out.to_str().unwrap(), "--json"])
+        .assert()
+        .success()
+        .stderr(predicate::str::contains("tiny [trajectory"))
+        .get_output()
+        .stdout
+        .clone();
+    let line = String::from_utf8(output).unwrap();
+    let v: serde_json::Value = serde_json::from_str(line.trim()).unwrap();
+    assert_eq!(v["scene"], "tiny");
+    assert_eq!(v["study"], "trajectory");
+    let csv = std::fs::read_to_string(out.join("tiny/trajectory.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("t,handle,x,y,speed"));
+    assert_eq!(lines.count(), 11 * 6);
+    assert!(csv.contains("\n0,0,8.800000000000,"));
+    let mut wb: Xlsx<_> = open_workbook(out.join("tiny/result1.xlsx")).unwrap();
+    let pos = wb.worksheet_range("positions").unwrap();
+    assert_eq!(pos.get_size(), (1 + 2 * 6, 1 + 11));
+    assert_eq!(pos.get_value((0, 1)), Some(&Data::String("0 s".into())));
+    assert_eq!(pos.get_value((1, 0)), Some(&Data::String("head x (m)".into())));
+    assert_eq!(pos.get_value((12, 0)), Some(&Data::String("tail (rear) y (m)".into())));
+    let speeds = wb.worksheet_range("speeds").unwrap();
+    assert_eq!(speeds.get_value((5, 0)), Some(&Data::String("tail (m/s)".into())));
+}
+
+#[test]
+fn chinese_labels_follow_the_contest_template() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write_scene(dir.path(), "tiny.ron", TINY);
+    let out = dir.path().join("out");
+    cargo_bin_cmd!("benchdragon")
+        .args(["run", scene.to_str().unwrap(), "--out", out.to_str().unwrap(), "--labels", "zh", "-q"])
+        .assert()
+        .success();
+    let mut wb: Xlsx<_> = open_workbook(out.join("tiny/result1.xlsx")).unwrap();
+    let pos = wb.worksheet_range("位置").unwrap();
+    assert_eq!(pos.get_value((1, 0)), Some(&Data::String("龙头x (m)".into())));
+    assert_eq!(pos.get_value((3, 0)), Some(&Data::String("第1节龙身x (m)".into())));
+    assert_eq!(pos.get_value((12, 0)), Some(&Data::String("龙尾（后）y (m)".into())));
+    let sp = wb.worksheet_range("速度").unwrap();
+    assert_eq!(sp.get_value((1, 0)), Some(&Data::String("龙头 (m/s)".into())));
+}
+
+#[test]
+fn a_syntax_error_names_the_line() {
+    // The closing parenthesis of `time` is missing: the reader notices at `study`.
+    fails_with(&TINY.replace("step: 1.0),", "step: 1.0"), &["bad.ron:8:5:", "Expected comma"]);
+}
+
+#[test]
+fn an_unknown_field_is_named() {
+    fails_with(&TINY.replace("speed: 1.0,", "sped: 1.0,"), &["bad.ron:6:", "sped"]);
+}
+
+#[test]
+fn a_wrong_type_is_named() {
+    fails_with(&TINY.replace("pitch: 0.55", "pitch: \"wide\""), &["bad.ron:5:"]);
+}
+
+#[test]
+fn a_non_positive_pitch_is_refused() {
+    fails_with(&TINY.replace("pitch: 0.55", "pitch: -0.55"), &["bad.ron:5:", "path.pitch", "> 0"]);
+    fails_with(&TINY.replace("pitch: 0.55", "pitch: 0.0"), &["path.pitch"]);
+}
+
+#[test]
+fn a_non_finite_number_is_refused() {
+    fails_with(&TINY.replace("pitch: 0.55", "pitch: NaN"), &["path.pitch", "finite"]);
+    fails_with(&TINY.replace("speed: 1.0", "speed: inf"), &["bad.ron:6:", "head.speed", "finite"]);
+}
+
+#[test]
+fn a_non_positive_spacing_is_refused() {
+    fails_with(
+        &TINY.replace("Standard(body_count: 3)", "Standard(body_count: 3, hole_offset: 1.2)"),
+        &["bad.ron:4:", "dragon.", "handle spacing"],
+    );
+}
+
+#[test]
+fn a_start_the_dragon_cannot_trail_behind_is_refused() {
+    fails_with(
+        &TINY
+            .replace("Spiral(pitch: 0.55)", "Spiral(pitch: 0.55, direction: Outward)")
+            .replace("Turn(16.0)", "Turn(0.5)"),
+        &["bad.ron:6:", "head.start", "cannot trail behind"],
+    );
+}
+
+#[test]
+fn a_head_that_reaches_the_centre_is_refused() {
+    fails_with(&TINY.replace("end: 10.0", "end: 500.0"), &["bad.ron:7:", "time.end", "centre"]);
+}
+
+#[test]
+fn a_start_point_off_the_path_is_refused() {
+    fails_with(&TINY.replace("Turn(16.0)", "Point(8.8, 0.1)"), &["head.start", "not on the path"]);
+}
+
+#[test]
+fn one_bad_scene_writes_nothing_for_the_good_ones() {
+    let dir = tempfile::tempdir().unwrap();
+    let good = write_scene(dir.path(), "good.ron", TINY);
+    let bad = write_scene(dir.path(), "bad.ron", &TINY.replace("end: 10.0", "end: 500.0"));
+    let out = dir.path().join("out");
+    cargo_bin_cmd!("benchdragon")
+        .args(["run", good.to_str().unwrap(), bad.to_str().unwrap(), "--out", out.to_str().unwrap()])
+        .assert()
+        .failure();
+    let left: Vec<_> = std::fs::read_dir(&out).map(|d| d.collect()).unwrap_or_default();
+    assert!(left.is_empty());
+}
+
+#[test]
+fn a_missing_scene_file_is_an_error() {
+    cargo_bin_cmd!("benchdragon")
+        .args(["run", "no/such/scene.ron", "--out", "unused"])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("no/such/scene.ron"));
+}
