@@ -3,7 +3,8 @@
 
 use crate::output::{human_summary, report_files, summary_json, write_report};
 use crate::run::run_analytic;
-use crate::scene::{load_scene, Labels};
+use crate::scene::{load_scene, parse_set, Labels, Override};
+use crate::sweep::{sweep, sweep_csv};
 use anyhow::Context;
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -39,6 +40,39 @@ pub enum Command {
         #[arg(long, short)]
         quiet: bool,
     },
+    /// Run one scene over a grid of values in parallel; writes
+    /// OUT/<scene file stem>-sweep/sweep.csv.
+    Sweep {
+        /// Scene file (RON).
+        scene: PathBuf,
+        /// FIELD=START:END:STEP, FIELD=A,B,C or FIELD=VALUE, e.g.
+        /// path.pitch=0.40:0.60:0.01; repeat for a grid.
+        #[arg(long = "set", required = true, value_parser = parse_set)]
+        sets: Vec<Override>,
+        /// Output folder.
+        #[arg(long, short)]
+        out: PathBuf,
+        /// Also print the sweep's CSV to stdout.
+        #[arg(long)]
+        print: bool,
+        /// No progress bar.
+        #[arg(long, short)]
+        quiet: bool,
+    },
+}
+
+/// A progress bar on stderr, hidden with `--quiet` or when stdout is not a
+/// terminal.
+fn progress(total: u64, what: &str, quiet: bool) -> indicatif::ProgressBar {
+    use std::io::IsTerminal;
+    if quiet || !std::io::stdout().is_terminal() {
+        return indicatif::ProgressBar::hidden();
+    }
+    let bar = indicatif::ProgressBar::new(total);
+    let style = indicatif::ProgressStyle::with_template(&format!("{{bar:40}} {{pos}}/{{len}} {what} ({{eta}} left)"))
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar());
+    bar.set_style(style);
+    bar
 }
 
 /// Runs the command line; errors carry their context for `main` to print.
@@ -70,6 +104,38 @@ pub fn run() -> anyhow::Result<()> {
                 if json {
                     println!("{}", summary_json(report));
                 }
+            }
+            Ok(())
+        }
+        Command::Sweep {
+            scene,
+            sets,
+            out,
+            print,
+            quiet,
+        } => {
+            let file = scene.display().to_string();
+            let source = std::fs::read_to_string(&scene).with_context(|| format!("{file}: cannot read the scene"))?;
+            let total = crate::sweep::grid(&sets).len() as u64;
+            let bar = progress(total, "grid points", quiet);
+            let points = sweep(&source, &file, &sets, &|| bar.inc(1))?;
+            bar.finish_and_clear();
+            let csv = sweep_csv(&points).context("writing sweep.csv")?;
+            let stem = scene
+                .file_stem()
+                .map_or("scene".into(), |s| s.to_string_lossy().into_owned());
+            let dir = write_report(
+                &out,
+                &format!("{stem}-sweep"),
+                &[("sweep.csv".to_string(), csv.clone())],
+            )?;
+            eprintln!(
+                "{} grid points written to {}",
+                points.len(),
+                dir.join("sweep.csv").display()
+            );
+            if print {
+                print!("{}", String::from_utf8_lossy(&csv));
             }
             Ok(())
         }

@@ -29,4 +29,5 @@ pub mod output;
 pub mod path;
 pub mod run;
 pub mod scene;
+pub mod sweep;
 pub mod units;

@@ -3,10 +3,12 @@
 
 mod config;
 mod locate;
+mod overrides;
 mod validate;
 
 pub use self::config::{
     DragonConfig, HeadConfig, HeadStart, Labels, OutputConfig, PathConfig, SceneConfig, StudyConfig, TimeConfig,
 };
 pub use self::locate::locate_field;
-pub use self::validate::{load_scene, parse_scene, Scene, SceneError, Study};
+pub use self::overrides::{apply_overrides, parse_set, Override};
+pub use self::validate::{check_scene, load_scene, parse_config, parse_scene, Scene, SceneError, Study};

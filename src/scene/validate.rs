@@ -146,13 +146,22 @@ pub fn load_scene(file: &FsPath) -> Result<Scene, SceneError> {
 /// Parses and checks scene text; `file` names it in errors. Optional
 /// fields may be written bare (`xlsx: "result1"`) or as `Some(..)`.
 pub fn parse_scene(source: &str, file: &str) -> Result<Scene, SceneError> {
+    check_scene(parse_config(source, file)?, source, file)
+}
+
+/// Parses scene text into its unchecked configuration.
+pub fn parse_config(source: &str, file: &str) -> Result<SceneConfig, SceneError> {
     let options = ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
-    let config: SceneConfig = options.from_str(source).map_err(|e| SceneError::Syntax {
+    options.from_str(source).map_err(|e| SceneError::Syntax {
         file: file.to_string(),
         line: e.span.start.line,
         col: e.span.start.col,
         message: e.code.to_string(),
-    })?;
+    })
+}
+
+/// Checks a configuration read from `source` (the text, for line numbers).
+pub fn check_scene(config: SceneConfig, source: &str, file: &str) -> Result<Scene, SceneError> {
     Checker { file, source }.scene(config)
 }
 

@@ -1,0 +1,131 @@
+//! `--set field=value` overrides of a scene's numbers, for sweeps.
+//!
+//! A field is a dotted path through the scene (`path.pitch`, `head.speed`,
+//! `dragon.body_count`); enum variants are passed through, so `path.pitch`
+//! reaches the pitch of `Spiral(pitch: …)`. Values are one number, a list
+//! `a,b,c`, or a range `start:end:step` (end included).
+
+use super::config::SceneConfig;
+use serde_json::Value;
+
+/// One swept field and its values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Override {
+    /// Dotted field path.
+    pub field: String,
+    /// Values to take.
+    pub values: Vec<f64>,
+}
+
+/// Largest number of values one `--set` may expand to.
+pub const MAX_SWEEP_VALUES: usize = 100_000;
+
+/// Parses `field=value`, `field=a,b,c` or `field=start:end:step`.
+pub fn parse_set(text: &str) -> Result<Override, String> {
+    let (field, spec) = text
+        .split_once('=')
+        .ok_or_else(|| format!("`{text}`: expected FIELD=VALUE, FIELD=A,B,C or FIELD=START:END:STEP"))?;
+    let num = |s: &str| -> Result<f64, String> {
+        let v: f64 = s
+            .trim()
+            .parse()
+            .map_err(|_| format!("`{text}`: `{s}` is not a number"))?;
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(format!("`{text}`: `{s}` is not finite"))
+        }
+    };
+    let parts: Vec<&str> = spec.split(':').collect();
+    let values = match parts.as_slice() {
+        [one] => one.split(',').map(num).collect::<Result<Vec<_>, _>>()?,
+        [a, b, c] => {
+            let (start, end, step) = (num(a)?, num(b)?, num(c)?);
+            if step <= 0.0 || end < start {
+                return Err(format!("`{text}`: a range needs START ≤ END and STEP > 0"));
+            }
+            let n = ((end - start) / step + 1e-9).floor() as usize + 1;
+            if n > MAX_SWEEP_VALUES {
+                return Err(format!("`{text}`: {n} values; at most {MAX_SWEEP_VALUES}"));
+            }
+            // Multiply rather than accumulate, so 0.40 + 20·0.01 is 0.60, not 0.6000000001.
+            (0..n).map(|k| round_to_step(start + k as f64 * step, step)).collect()
+        }
+        _ => return Err(format!("`{text}`: expected FIELD=START:END:STEP")),
+    };
+    if field.trim().is_empty() {
+        return Err(format!("`{text}`: the field name is empty"));
+    }
+    Ok(Override {
+        field: field.trim().to_string(),
+        values,
+    })
+}
+
+/// Rounds `x` to 12 significant digits of the step, removing the float noise
+/// of `start + k·step`.
+fn round_to_step(x: f64, step: f64) -> f64 {
+    let scale = 10f64.powi(12 - step.abs().log10().ceil() as i32);
+    (x * scale).round() / scale
+}
+
+/// The configuration with `field` set to `value`; an error names the field
+/// when it does not exist or is not a number.
+pub fn apply_overrides(config: &SceneConfig, sets: &[(String, f64)]) -> Result<SceneConfig, String> {
+    let mut v = serde_json::to_value(config).map_err(|e| e.to_string())?;
+    for (field, value) in sets {
+        let mut node = &mut v;
+        for part in field.split('.') {
+            node =
+                descend(node, part).ok_or_else(|| format!("--set {field}: the scene has no field `{part}` there"))?;
+        }
+        match node {
+            // Integer fields (a board count) take integral values only.
+            Value::Number(n) if n.is_u64() || n.is_i64() => {
+                if value.fract() != 0.0 || *value < 0.0 {
+                    return Err(format!(
+                        "--set {field}: the field takes a whole number ≥ 0, got {value}"
+                    ));
+                }
+                *node = serde_json::json!(*value as u64);
+            }
+            Value::Number(_) => *node = serde_json::json!(value),
+            other => return Err(format!("--set {field}: the field holds {other}, not a number")),
+        }
+    }
+    serde_json::from_value(v).map_err(|e| format!("--set: {e}"))
+}
+
+/// The child `key` of `node`, looking through enum variants ({"Spiral": {..}}).
+fn descend<'a>(node: &'a mut Value, key: &str) -> Option<&'a mut Value> {
+    let obj = node.as_object_mut()?;
+    if obj.contains_key(key) {
+        return obj.get_mut(key);
+    }
+    if obj.len() == 1 {
+        let inner = obj.values_mut().next()?;
+        return descend(inner, key);
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_range_includes_its_end_without_float_noise() {
+        let o = parse_set("path.pitch=0.40:0.60:0.01").unwrap();
+        assert_eq!(o.values.len(), 21);
+        assert_eq!(o.values[20], 0.6);
+        assert_eq!(o.values[3], 0.43);
+    }
+
+    #[test]
+    fn bad_sets_are_explained() {
+        assert!(parse_set("path.pitch").is_err());
+        assert!(parse_set("path.pitch=a").is_err());
+        assert!(parse_set("path.pitch=1:0:0.1").is_err());
+        assert!(parse_set("path.pitch=nan").is_err());
+    }
+}

@@ -1,0 +1,175 @@
+//! Sweeps: one scene run over a grid of `--set` values, in parallel, with
+//! the study's figures per grid point.
+
+use crate::dragon::sat_gap;
+use crate::output::Report;
+use crate::run::run_analytic;
+use crate::scene::{apply_overrides, check_scene, parse_config, Override, SceneError};
+use crate::units::{Meter, MeterPerSecond, Second};
+use rayon::prelude::*;
+
+/// The figures of one grid point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepPoint {
+    /// The values set, in the order of the overrides.
+    pub values: Vec<(String, f64)>,
+    /// First contact time (s), for contact studies that found one.
+    pub collision_time: Option<Second>,
+    /// The touching boards (from 1), with `collision_time`.
+    pub colliding_boards: Option<(usize, usize)>,
+    /// Smallest separating-axis gap (m) between non-neighbour boards over the
+    /// samples (0 at a contact).
+    pub min_separation: Meter,
+    /// Largest handle speed (m/s) over the samples.
+    pub peak_speed: MeterPerSecond,
+    /// Handle with the largest speed.
+    pub peak_handle: usize,
+    /// Sample time (s) of the largest speed.
+    pub peak_time: Second,
+}
+
+/// The grid of all combinations of the overrides' values.
+pub fn grid(overrides: &[Override]) -> Vec<Vec<(String, f64)>> {
+    let mut points: Vec<Vec<(String, f64)>> = vec![Vec::new()];
+    for o in overrides {
+        points = points
+            .into_iter()
+            .flat_map(|p| {
+                o.values.iter().map(move |&v| {
+                    let mut q = p.clone();
+                    q.push((o.field.clone(), v));
+                    q
+                })
+            })
+            .collect();
+    }
+    points
+}
+
+/// Runs the scene text `source` (from `file`) at every grid point, in
+/// parallel; `on_point` is called as each point finishes (for progress).
+pub fn sweep(
+    source: &str,
+    file: &str,
+    overrides: &[Override],
+    on_point: &(dyn Fn() + Sync),
+) -> Result<Vec<SweepPoint>, SceneError> {
+    let base = parse_config(source, file)?;
+    grid(overrides)
+        .into_par_iter()
+        .map(|values| {
+            let config = apply_overrides(&base, &values).map_err(|message| SceneError::Invalid {
+                file: file.to_string(),
+                line: None,
+                field: values.first().map(|v| v.0.clone()).unwrap_or_default(),
+                message,
+            })?;
+            let scene = check_scene(config, source, file).map_err(|e| with_point(e, &values))?;
+            let report = run_analytic(&scene).map_err(|e| with_point(e, &values))?;
+            on_point();
+            Ok(figures(&report, values))
+        })
+        .collect()
+}
+
+/// Adds the grid point to an error's message.
+fn with_point(e: SceneError, values: &[(String, f64)]) -> SceneError {
+    let at: Vec<String> = values.iter().map(|(f, v)| format!("{f}={v}")).collect();
+    match e {
+        SceneError::Invalid {
+            file,
+            line,
+            field,
+            message,
+        } => SceneError::Invalid {
+            file,
+            line,
+            field,
+            message: format!("{message} (at {})", at.join(", ")),
+        },
+        other => other,
+    }
+}
+
+/// The figures of one report.
+pub fn figures(report: &Report, values: Vec<(String, f64)>) -> SweepPoint {
+    let (mut peak_speed, mut peak_handle, mut peak_time) = (f64::NEG_INFINITY, 0, 0.0);
+    for st in &report.states {
+        for (h, &v) in st.speed.iter().enumerate() {
+            if v > peak_speed {
+                (peak_speed, peak_handle, peak_time) = (v, h, st.t);
+            }
+        }
+    }
+    let min_separation = if report.contact.is_some() {
+        0.0
+    } else {
+        report
+            .states
+            .iter()
+            .map(|st| sampled_min_gap(report, st))
+            .fold(f64::INFINITY, f64::min)
+    };
+    SweepPoint {
+        values,
+        collision_time: report.contact.as_ref().map(|c| c.time),
+        colliding_boards: report.contact.as_ref().map(|c| c.boards),
+        min_separation,
+        peak_speed,
+        peak_handle,
+        peak_time,
+    }
+}
+
+/// Smallest gap between non-neighbour boards at one state (pairs whose
+/// bounding circles are more than 1 m apart are skipped: their gap is larger).
+fn sampled_min_gap(report: &Report, st: &crate::chain::ChainState) -> Meter {
+    let boards: Vec<_> = (0..report.dragon.board_count())
+        .map(|k| st.board(&report.dragon, k))
+        .collect();
+    let mut best = f64::INFINITY;
+    for a in 0..boards.len() {
+        for b in a + 2..boards.len() {
+            let reach = boards[a].bounding_radius() + boards[b].bounding_radius() + best.min(1.0);
+            if (boards[a].centre - boards[b].centre).norm_squared() < reach * reach {
+                best = best.min(sat_gap(&boards[a], &boards[b]));
+            }
+        }
+    }
+    best
+}
+
+/// The sweep as CSV: one column per swept field, then the figures.
+pub fn sweep_csv(points: &[SweepPoint]) -> Result<Vec<u8>, csv::Error> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    let mut header: Vec<String> = points
+        .first()
+        .map(|p| p.values.iter().map(|(f, _)| f.clone()).collect())
+        .unwrap_or_default();
+    header.extend(
+        [
+            "collision_time",
+            "colliding_board_a",
+            "colliding_board_b",
+            "min_separation",
+            "peak_speed",
+            "peak_handle",
+            "peak_time",
+        ]
+        .map(String::from),
+    );
+    w.write_record(&header)?;
+    let opt = |x: Option<String>| x.unwrap_or_default();
+    for p in points {
+        let mut row: Vec<String> = p.values.iter().map(|(_, v)| format!("{v}")).collect();
+        row.push(opt(p.collision_time.map(|t| format!("{t:.9}"))));
+        row.push(opt(p.colliding_boards.map(|b| b.0.to_string())));
+        row.push(opt(p.colliding_boards.map(|b| b.1.to_string())));
+        row.push(format!("{:.12}", p.min_separation));
+        row.push(format!("{:.12}", p.peak_speed));
+        row.push(p.peak_handle.to_string());
+        row.push(format!("{}", p.peak_time));
+        w.write_record(&row)?;
+    }
+    w.into_inner().map_err(|e| e.into_error().into())
+}

@@ -1,0 +1,59 @@
+//! A sweep's figures are those of single runs at the same values.
+
+use benchdragon::run::run_analytic;
+use benchdragon::scene::{parse_scene, parse_set};
+use benchdragon::sweep::{figures, sweep};
+
+const SCENE: &str = r#"
+Scene(
+    dragon: Standard(body_count: 20),
+    path: Spiral(pitch: 0.55),
+    head: (speed: 1.0, start: Turn(8.0)),
+    time: (start: 0.0, end: 60.0, step: 1.0),
+    study: Trajectory(),
+)
+"#;
+
+#[test]
+fn sweep_points_equal_single_runs() {
+    let sets = [
+        parse_set("path.pitch=0.50:0.60:0.05").unwrap(),
+        parse_set("head.speed=1,1.5").unwrap(),
+    ];
+    let points = sweep(SCENE, "inline.ron", &sets, &|| ()).unwrap();
+    assert_eq!(points.len(), 6);
+    for p in &points {
+        let text = SCENE
+            .replace("pitch: 0.55", &format!("pitch: {}", p.values[0].1))
+            .replace("speed: 1.0", &format!("speed: {}", p.values[1].1));
+        let single = run_analytic(&parse_scene(&text, "single.ron").unwrap()).unwrap();
+        assert_eq!(*p, figures(&single, p.values.clone()));
+        assert!(p.min_separation.is_finite() && p.peak_speed >= p.values[1].1 * 0.999);
+    }
+}
+
+#[test]
+fn a_sweep_of_an_unknown_field_names_it() {
+    let err = sweep(SCENE, "inline.ron", &[parse_set("path.pich=1").unwrap()], &|| ()).unwrap_err();
+    assert!(err.to_string().contains("pich"), "{err}");
+}
+
+#[test]
+fn integer_fields_take_whole_numbers() {
+    let ok = sweep(
+        SCENE,
+        "inline.ron",
+        &[parse_set("dragon.body_count=5,6").unwrap()],
+        &|| (),
+    )
+    .unwrap();
+    assert_eq!(ok.len(), 2);
+    let err = sweep(
+        SCENE,
+        "inline.ron",
+        &[parse_set("dragon.body_count=5.5").unwrap()],
+        &|| (),
+    )
+    .unwrap_err();
+    assert!(err.to_string().contains("whole number"), "{err}");
+}
