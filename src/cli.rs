@@ -1,8 +1,9 @@
 //! The command line: parse, load and check every scene, run, then write.
 //! Nothing is written unless every scene ran.
 
+use crate::compare::{compare_states, comparison_csv};
 use crate::output::{human_summary, report_files, summary_json, write_report};
-use crate::run::run_analytic;
+use crate::run::{run_analytic, run_engine};
 use crate::scene::{load_scene, parse_set, Labels, Override};
 use crate::sweep::{sweep, sweep_csv};
 use anyhow::Context;
@@ -39,6 +40,21 @@ pub enum Command {
         /// No human summary on stderr.
         #[arg(long, short)]
         quiet: bool,
+        /// Which model runs the scenes.
+        #[arg(long, value_enum, default_value_t = Model::Analytic)]
+        model: Model,
+    },
+    /// Run a scene with both models on the same samples and measure the
+    /// difference; writes OUT/<scene file stem>-compare/.
+    Compare {
+        /// Scene file (RON).
+        scene: PathBuf,
+        /// Output folder.
+        #[arg(long, short)]
+        out: PathBuf,
+        /// Also print the summary to stdout as one JSON line.
+        #[arg(long)]
+        json: bool,
     },
     /// Run one scene over a grid of values in parallel; writes
     /// OUT/<scene file stem>-sweep/sweep.csv.
@@ -59,6 +75,15 @@ pub enum Command {
         #[arg(long, short)]
         quiet: bool,
     },
+}
+
+/// The models.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Model {
+    /// Root finding on the path (exact to round-off).
+    Analytic,
+    /// rapier2d rigid bodies and joints.
+    Engine,
 }
 
 /// A progress bar on stderr, hidden with `--quiet` or when stdout is not a
@@ -85,11 +110,15 @@ pub fn run() -> anyhow::Result<()> {
             json,
             labels,
             quiet,
+            model,
         } => {
             let loaded = scenes.iter().map(|p| load_scene(p)).collect::<Result<Vec<_>, _>>()?;
             let mut outputs = Vec::new();
             for scene in &loaded {
-                let report = run_analytic(scene)?;
+                let report = match model {
+                    Model::Analytic => run_analytic(scene)?,
+                    Model::Engine => run_engine(scene)?.0,
+                };
                 let files = report_files(&report, labels.unwrap_or(report.outputs.labels))
                     .with_context(|| format!("preparing the output of {}", scene.file))?;
                 outputs.push((report, files));
@@ -104,6 +133,64 @@ pub fn run() -> anyhow::Result<()> {
                 if json {
                     println!("{}", summary_json(report));
                 }
+            }
+            Ok(())
+        }
+        Command::Compare { scene, out, json } => {
+            let scene = load_scene(&scene)?;
+            let analytic = run_analytic(&scene)?;
+            let (engine, figures) = run_engine(&scene)?;
+            // Compare at the instants both runs hold.
+            let common: Vec<_> = analytic
+                .states
+                .iter()
+                .filter_map(|a| {
+                    engine
+                        .states
+                        .iter()
+                        .find(|e| (e.t - a.t).abs() < 1e-9)
+                        .map(|e| (a.clone(), e.clone()))
+                })
+                .collect();
+            let (a, e): (Vec<_>, Vec<_>) = common.into_iter().unzip();
+            let c = compare_states(&a, &e);
+            let summary = serde_json::json!({
+                "scene": scene.stem,
+                "study": scene.study.kind(),
+                "samples": c.per_time.len(),
+                "max_position_error": c.max_position_error,
+                "rms_position_error": c.rms_position_error,
+                "max_speed_error": c.max_speed_error,
+                "max_joint_error": figures.max_joint_error,
+                "max_path_error": figures.max_path_error,
+                "engine_steps": figures.steps,
+                "engine_step_hz": scene.engine.step_hz,
+                "analytic_collision_time": analytic.contact.as_ref().map(|c| c.time),
+                "engine_collision_time": engine.contact.as_ref().map(|c| c.time),
+                "analytic_colliding_boards": analytic.contact.as_ref().map(|c| [c.boards.0, c.boards.1]),
+                "engine_colliding_boards": engine.contact.as_ref().map(|c| [c.boards.0, c.boards.1]),
+            });
+            let mut files = vec![(
+                "comparison.csv".to_string(),
+                comparison_csv(&c).context("writing comparison.csv")?,
+            )];
+            let mut bytes = serde_json::to_vec_pretty(&summary).context("writing summary.json")?;
+            bytes.push(b'\n');
+            files.push(("summary.json".to_string(), bytes));
+            let dir = write_report(&out, &format!("{}-compare", scene.stem), &files)?;
+            eprintln!(
+                "{}: engine vs analytic over {} samples: max position error {:.3e} m (rms {:.3e} m), \
+                 max speed error {:.3e} m/s, max joint error {:.3e} m; written to {}",
+                scene.stem,
+                c.per_time.len(),
+                c.max_position_error,
+                c.rms_position_error,
+                c.max_speed_error,
+                figures.max_joint_error,
+                dir.display()
+            );
+            if json {
+                println!("{summary}");
             }
             Ok(())
         }

@@ -22,6 +22,7 @@
 pub mod analytic;
 pub mod chain;
 pub mod cli;
+pub mod compare;
 pub mod dragon;
 pub mod engine;
 pub mod numeric;

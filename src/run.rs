@@ -5,6 +5,7 @@
 
 use crate::analytic::{first_contact, AnalyticModel, ContactOptions, HeadError, HeadMotion, ModelError};
 use crate::chain::{ChainError, ChainState};
+use crate::engine::{EngineError, EngineModel};
 use crate::output::{ContactReport, Report, ReportRow};
 use crate::scene::{Scene, SceneError, Study};
 
@@ -53,6 +54,101 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
         }
     }
     Ok(report)
+}
+
+/// Figures of an engine run beyond its states.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EngineFigures {
+    /// Largest gap seen at any handle joint (m).
+    pub max_joint_error: f64,
+    /// Largest distance of any handle from the path (m).
+    pub max_path_error: f64,
+    /// Engine steps taken.
+    pub steps: u64,
+}
+
+/// Runs `scene` with the engine model on the scene's sample times (for a
+/// contact study: the search, then the samples before the contact and the
+/// state at it from a second run).
+pub fn run_engine(scene: &Scene) -> Result<(Report, EngineFigures), SceneError> {
+    let (t_min, t_max) = (scene.times[0], scene.t_end);
+    let head = || {
+        HeadMotion::new(
+            scene.path.as_ref(),
+            scene.head_q0,
+            scene.head_speed,
+            scene.integrator,
+            t_min,
+            t_max,
+        )
+    };
+    let new_engine = || {
+        EngineModel::new(scene.path.as_ref(), &scene.dragon, head(), scene.engine, t_min)
+            .map_err(|e| engine_error(scene, e))
+    };
+    let mut report = Report::new(scene, "engine");
+    let mut figures = EngineFigures::default();
+    let mut note = |m: &EngineModel<'_>| {
+        figures.max_joint_error = figures.max_joint_error.max(m.max_joint_gap());
+        figures.max_path_error = figures.max_path_error.max(m.max_path_distance());
+        figures.steps += m.steps();
+    };
+    match &scene.study {
+        Study::Trajectory { report_times, .. } => {
+            let mut engine = new_engine()?;
+            report.states = engine.run(&scene.times).map_err(|e| engine_error(scene, e))?;
+            note(&engine);
+            for &t in report_times {
+                if let Some(st) = report.states.iter().find(|s| (s.t - t).abs() < 1e-9) {
+                    report.rows.extend(rows_at(scene, st));
+                } else {
+                    let mut e2 = new_engine()?;
+                    let st = e2.run(&[t]).map_err(|e| engine_error(scene, e))?;
+                    report.rows.extend(rows_at(scene, &st[0]));
+                }
+            }
+        }
+        Study::FirstContact { .. } => {
+            let mut search = new_engine()?;
+            let contact = search.first_contact(t_max).map_err(|e| engine_error(scene, e))?;
+            note(&search);
+            let t_stop = contact.as_ref().map_or(t_max, |c| c.time);
+            let mut times: Vec<f64> = scene.times.iter().copied().filter(|&t| t < t_stop).collect();
+            if contact.is_some() {
+                times.push(t_stop);
+            }
+            let mut sampler = new_engine()?;
+            report.states = sampler.run(&times).map_err(|e| engine_error(scene, e))?;
+            note(&sampler);
+            if let (Some(c), Some(last)) = (contact, report.states.last()) {
+                report.rows.extend(rows_at(scene, last));
+                report.contact = Some(ContactReport {
+                    time: c.time,
+                    boards: (c.boards.0 + 1, c.boards.1 + 1),
+                    state: last.clone(),
+                });
+            }
+        }
+    }
+    report
+        .figures
+        .push(("max_joint_error".into(), serde_json::json!(figures.max_joint_error)));
+    report
+        .figures
+        .push(("max_path_error".into(), serde_json::json!(figures.max_path_error)));
+    report
+        .figures
+        .push(("engine_steps".into(), serde_json::json!(figures.steps)));
+    Ok((report, figures))
+}
+
+/// An engine failure in the scene's terms.
+pub fn engine_error(scene: &Scene, e: EngineError) -> SceneError {
+    match e {
+        EngineError::Head(h) => model_error(scene, ModelError::Head(h)),
+        EngineError::InitialChain { t, source } => model_error(scene, ModelError::Chain { t, source }),
+        other => scene.error("engine", format!("the engine model stopped: {other}")),
+    }
 }
 
 /// Summary rows of the scene's report handles at one state.

@@ -1,2 +1,22 @@
-//! The engine model: every board a rapier2d rigid body (filled in by the
-//! engine work; see issue 4).
+//! The engine model: every board a rapier2d rigid body, neighbours pinned by
+//! revolute joints at the handles, the head's front handle driven by a
+//! kinematic body, and every trailing handle held on the path by a pin-slot
+//! joint that rapier solves together with the rest.
+//!
+//! This module is the only place in the crate that names rapier2d or glam
+//! types; `convert.rs` holds the one boundary between them and nalgebra.
+
+mod contacts;
+mod convert;
+mod drive;
+mod error;
+mod health;
+mod model;
+mod projection;
+mod settings;
+mod world;
+
+pub use self::contacts::EngineContact;
+pub use self::error::EngineError;
+pub use self::model::EngineModel;
+pub use self::settings::EngineSettings;

@@ -28,6 +28,44 @@ pub struct SceneConfig {
     /// What to write.
     #[serde(default)]
     pub outputs: OutputConfig,
+    /// Settings of the engine model (used with `--model engine` and by
+    /// `compare`; default: the `Accurate` preset).
+    #[serde(default)]
+    pub engine: EngineConfig,
+}
+
+/// A named set of engine settings.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum EnginePreset {
+    /// 120 Hz, 4 substeps: within 1e-5 m of the analytic model on question 1 (default).
+    #[default]
+    Accurate,
+    /// 60 Hz, 4 substeps: half the cost, about 2e-5 m on question 1.
+    Fast,
+}
+
+/// Engine settings in a scene: a preset, with any field overridden.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EngineConfig {
+    /// The preset the other fields start from (default: `Accurate`).
+    #[serde(default)]
+    pub preset: EnginePreset,
+    /// Physics steps per simulated second (Hz).
+    #[serde(default)]
+    pub step_hz: Option<f64>,
+    /// Solver substeps per step.
+    #[serde(default)]
+    pub substeps: Option<usize>,
+    /// Hold every trailing handle on the path by a joint (default: `true`).
+    #[serde(default)]
+    pub path_correction: Option<bool>,
+    /// Largest allowed gap at a handle joint before the run stops (m).
+    #[serde(default)]
+    pub joint_tolerance: Option<f64>,
+    /// Largest allowed distance of a handle from the path before the run stops (m).
+    #[serde(default)]
+    pub path_tolerance: Option<f64>,
 }
 
 /// The dragon's boards.

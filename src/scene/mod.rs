@@ -7,7 +7,8 @@ mod overrides;
 mod validate;
 
 pub use self::config::{
-    DragonConfig, HeadConfig, HeadStart, Labels, OutputConfig, PathConfig, SceneConfig, StudyConfig, TimeConfig,
+    DragonConfig, EngineConfig, EnginePreset, HeadConfig, HeadStart, Labels, OutputConfig, PathConfig, SceneConfig,
+    StudyConfig, TimeConfig,
 };
 pub use self::locate::locate_field;
 pub use self::overrides::{apply_overrides, parse_set, Override};

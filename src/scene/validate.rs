@@ -2,10 +2,13 @@
 //!
 //! Every rejection names the file, the line and the field.
 
-use super::config::{DragonConfig, HeadStart, OutputConfig, PathConfig, SceneConfig, StudyConfig};
+use super::config::{
+    DragonConfig, EngineConfig, EnginePreset, HeadStart, OutputConfig, PathConfig, SceneConfig, StudyConfig,
+};
 use super::locate_field;
 use crate::analytic::HeadIntegrator;
 use crate::dragon::{BoardSpec, DragonSpec};
+use crate::engine::EngineSettings;
 use crate::path::{Path, Spiral};
 use crate::units::{MeterPerSecond, Second};
 use std::fmt;
@@ -115,6 +118,8 @@ pub struct Scene {
     pub study: Study,
     /// What to write.
     pub outputs: OutputConfig,
+    /// Engine settings, checked.
+    pub engine: EngineSettings,
 }
 
 impl Scene {
@@ -282,7 +287,35 @@ impl Checker<'_> {
             t_end: end,
             study,
             outputs: c.outputs.clone(),
+            engine: self.engine(&c.engine)?,
         })
+    }
+
+    fn engine(&self, e: &EngineConfig) -> Result<EngineSettings, SceneError> {
+        let mut s = match e.preset {
+            EnginePreset::Accurate => EngineSettings::accurate(),
+            EnginePreset::Fast => EngineSettings::fast(),
+        };
+        if let Some(v) = e.step_hz {
+            s.step_hz = v;
+        }
+        if let Some(v) = e.substeps {
+            s.substeps = v;
+        }
+        if let Some(v) = e.path_correction {
+            s.path_correction = v;
+        }
+        if let Some(v) = e.joint_tolerance {
+            s.joint_tolerance = v;
+        }
+        if let Some(v) = e.path_tolerance {
+            s.path_tolerance = v;
+        }
+        s.validate().map_err(|err| match &err {
+            crate::engine::EngineError::InvalidSetting { field, .. } => self.err(&format!("engine.{field}"), &err),
+            _ => self.err("engine", &err),
+        })?;
+        Ok(s)
     }
 
     fn dragon(&self, d: &DragonConfig) -> Result<DragonSpec, SceneError> {

@@ -1,0 +1,98 @@
+//! `EngineError`: why the engine model stopped. Every variant names the
+//! simulated time, the board (0-based) and the figure that failed.
+
+use crate::analytic::HeadError;
+use crate::chain::ChainError;
+use crate::units::{Meter, Second};
+
+/// Why the engine model could not be built or advanced.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum EngineError {
+    /// A setting is out of range.
+    #[error("engine setting `{field}` = {value} is invalid: {reason}")]
+    InvalidSetting {
+        /// Name of the field of `EngineSettings`.
+        field: &'static str,
+        /// The value given.
+        value: f64,
+        /// What the field must satisfy.
+        reason: &'static str,
+    },
+    /// The head cannot be placed at a time.
+    #[error(transparent)]
+    Head(#[from] HeadError),
+    /// The initial chain could not be placed on the path.
+    #[error("initial chain at t = {t} s: {source}")]
+    InitialChain {
+        /// Start time (s).
+        t: Second,
+        /// The chain solver's reason.
+        source: ChainError,
+    },
+    /// The initial state does not hold one entry per handle.
+    #[error("the initial state holds {found} handles, the dragon has {expected} (and at least one board)")]
+    StateMismatch {
+        /// Handles of the dragon.
+        expected: usize,
+        /// Entries found in the state (the shortest of its arrays).
+        found: usize,
+    },
+    /// A requested time is NaN or infinite.
+    #[error("requested time {requested} s is not finite")]
+    NonFiniteTime {
+        /// The time requested (s).
+        requested: Second,
+    },
+    /// A requested sample time lies before the model's current time.
+    #[error("sample time {requested} s lies before the engine's current time {now} s (times must not decrease)")]
+    SampleInPast {
+        /// Requested time (s).
+        requested: Second,
+        /// Current engine time (s).
+        now: Second,
+    },
+    /// Two boards came apart at their shared handle.
+    #[error(
+        "at t = {t:.6} s the joint at handle {handle} (rear of board {board}) is {separation:.3e} m apart, \
+         above the tolerance {tolerance:.3e} m"
+    )]
+    JointSeparation {
+        /// Time (s).
+        t: Second,
+        /// Board whose rear hole (or, for handle 0, front hole) is at the handle.
+        board: usize,
+        /// Handle index.
+        handle: usize,
+        /// Distance between the two bodies' anchor points (m).
+        separation: Meter,
+        /// Tolerance (m).
+        tolerance: Meter,
+    },
+    /// A handle left the path.
+    #[error(
+        "at t = {t:.6} s handle {handle} (board {board}) is {distance:.3e} m off the path, \
+         above the tolerance {tolerance:.3e} m"
+    )]
+    OffPath {
+        /// Time (s).
+        t: Second,
+        /// Board carrying the handle.
+        board: usize,
+        /// Handle index.
+        handle: usize,
+        /// Distance from the path (m), infinite when no nearest point was found.
+        distance: Meter,
+        /// Tolerance (m).
+        tolerance: Meter,
+    },
+    /// A body's pose or velocity became NaN or infinite.
+    #[error("at t = {t:.6} s board {board} has a non-finite {figure}")]
+    NonFinite {
+        /// Time (s).
+        t: Second,
+        /// Board index.
+        board: usize,
+        /// Which figure: "position", "angle", "velocity".
+        figure: &'static str,
+    },
+}

@@ -1,0 +1,169 @@
+//! The rapier world of one dragon: a dynamic body with a cuboid collider per
+//! board, revolute joints at the shared handles (no contacts between
+//! neighbours), a kinematic body carrying the head's front handle, and a
+//! fixed ground body that the path joints of `drive.rs` hang from.
+//!
+//! Board frame: the local x axis points from the rear hole to the front
+//! hole, the origin is midway between them, so the front hole is at
+//! (+L_k/2, 0) and the rear hole at (−L_k/2, 0), L_k the handle spacing.
+
+use super::convert::{point_from_rapier, to_rapier, vec_from_rapier, vec_to_rapier};
+use crate::chain::ChainState;
+use crate::dragon::DragonSpec;
+use crate::units::Second;
+use nalgebra::{Point2, Vector2};
+use rapier2d_f64::prelude::*;
+
+/// Areal density of a board (kg/m²): 600 kg/m³ wood, 3 cm thick. Only the
+/// conditioning of the solver depends on it: the chain is fully constrained.
+const BOARD_AREAL_DENSITY: f64 = 18.0;
+
+/// The rapier state of the dragon and the handles of every part.
+pub(crate) struct ChainWorld {
+    /// All rapier sets and pipelines.
+    pub world: PhysicsWorld,
+    /// Fixed body at the origin with identity pose: path joints hang from it,
+    /// so its local frame is the world frame.
+    pub ground: RigidBodyHandle,
+    /// Kinematic body carrying handle 0.
+    pub head: RigidBodyHandle,
+    /// One dynamic body per board, front to back.
+    pub boards: Vec<RigidBodyHandle>,
+    /// The collider of each board; its `user_data` is the board index.
+    pub colliders: Vec<ColliderHandle>,
+    /// Half the handle spacing L_k/2 of each board (m).
+    pub half_spacing: Vec<f64>,
+}
+
+/// Velocity (m/s) of a handle from its state: speed along the path tangent.
+fn handle_velocity(state: &ChainState, i: usize) -> Vector2<f64> {
+    state.tangent[i] * state.speed[i]
+}
+
+impl ChainWorld {
+    /// Builds the world with every board placed from `state` (positions,
+    /// tangents and speeds of all handles), time step `dt` (s) and
+    /// `substeps` solver substeps.
+    pub fn build(dragon: &DragonSpec, state: &ChainState, dt: Second, substeps: usize, warmstart_joints: bool) -> Self {
+        let mut world = PhysicsWorld::new();
+        world.gravity = Vector::ZERO;
+        let params = &mut world.integration_parameters;
+        params.dt = dt;
+        params.num_solver_iterations = substeps;
+        params.warmstart_joints = warmstart_joints;
+        params.max_ccd_substeps = 0;
+
+        let ground = world.insert_body(RigidBodyBuilder::fixed());
+        let head = world.insert_body(
+            RigidBodyBuilder::kinematic_position_based()
+                .translation(to_rapier(state.position[0]))
+                .linvel(vec_to_rapier(handle_velocity(state, 0)))
+                .can_sleep(false),
+        );
+
+        let n = dragon.board_count();
+        let mut boards = Vec::with_capacity(n);
+        let mut colliders = Vec::with_capacity(n);
+        let mut half_spacing = Vec::with_capacity(n);
+        for (k, spec) in dragon.boards().iter().enumerate() {
+            let (front, rear) = (state.position[k], state.position[k + 1]);
+            let (v_front, v_rear) = (handle_velocity(state, k), handle_velocity(state, k + 1));
+            let d = front - rear;
+            // A rigid board: the centre moves with the mean of its handles,
+            // and ω = d × (v_front − v_rear) / |d|².
+            let omega = d.perp(&(v_front - v_rear)) / d.norm_squared();
+            let mass = BOARD_AREAL_DENSITY * spec.length * spec.width;
+            let inertia = mass * (spec.length * spec.length + spec.width * spec.width) / 12.0;
+            let body = RigidBodyBuilder::dynamic()
+                // Mass set on the body, not from the collider, so that turning
+                // collision detection on and off leaves the dynamics unchanged.
+                .additional_mass_properties(MassProperties::new(Vector::ZERO, mass, inertia))
+                .translation(to_rapier(nalgebra::center(&front, &rear)))
+                .rotation(d.y.atan2(d.x))
+                .linvel(vec_to_rapier((v_front + v_rear) * 0.5))
+                .angvel(omega)
+                .can_sleep(false);
+            let collider = ColliderBuilder::cuboid(0.5 * spec.length, 0.5 * spec.width)
+                .density(0.0)
+                .friction(0.0)
+                // Off until a contact search turns it on (see `set_collisions`).
+                .enabled(false)
+                .active_events(ActiveEvents::COLLISION_EVENTS)
+                // Detected and reported, never pushed apart: the first contact
+                // ends the motion the contest asks about.
+                .solver_groups(InteractionGroups::none())
+                .user_data(k as u128);
+            let (b, c) = world.insert(body, collider);
+            boards.push(b);
+            colliders.push(c);
+            half_spacing.push(0.5 * spec.spacing());
+        }
+
+        let hinge_head = RevoluteJointBuilder::new()
+            .local_anchor1(Vector::ZERO)
+            .local_anchor2(Vector::new(half_spacing[0], 0.0))
+            .contacts_enabled(false);
+        world.impulse_joints.insert(head, boards[0], hinge_head, true);
+        for k in 0..n.saturating_sub(1) {
+            let hinge = RevoluteJointBuilder::new()
+                .local_anchor1(Vector::new(-half_spacing[k], 0.0))
+                .local_anchor2(Vector::new(half_spacing[k + 1], 0.0))
+                .contacts_enabled(false);
+            world.impulse_joints.insert(boards[k], boards[k + 1], hinge, true);
+        }
+        Self {
+            world,
+            ground,
+            head,
+            boards,
+            colliders,
+            half_spacing,
+        }
+    }
+
+    /// Turns collision detection of every board on or off. Only the contact
+    /// search needs it; elsewhere it would cost a broad and narrow phase per
+    /// step for nothing, since contacts never act on the boards.
+    pub fn set_collisions(&mut self, on: bool) {
+        for &c in &self.colliders {
+            if let Some(col) = self.world.colliders.get_mut(c) {
+                col.set_enabled(on);
+            }
+        }
+    }
+
+    /// Number of handles (boards + 1).
+    pub fn handle_count(&self) -> usize {
+        self.boards.len() + 1
+    }
+
+    /// Board carrying handle `i` in a hole and its local anchor: the front
+    /// hole of board 0 for handle 0, the rear hole of board i−1 otherwise.
+    pub fn handle_anchor(&self, i: usize) -> (usize, Vector) {
+        if i == 0 {
+            (0, Vector::new(self.half_spacing[0], 0.0))
+        } else {
+            (i - 1, Vector::new(-self.half_spacing[i - 1], 0.0))
+        }
+    }
+
+    /// World position (m) and velocity (m/s) of handle `i` as carried by its board.
+    pub fn handle_motion(&self, i: usize) -> (Point2<f64>, Vector2<f64>) {
+        let (k, local) = self.handle_anchor(i);
+        let body = &self.world.bodies[self.boards[k]];
+        let p = body.position().transform_point(local);
+        (point_from_rapier(p), vec_from_rapier(body.velocity_at_point(p)))
+    }
+
+    /// World position (m) of the front hole of board `k`, the second body at
+    /// handle `k` (for `1 <= k < boards`).
+    pub fn front_hole(&self, k: usize) -> Point2<f64> {
+        let body = &self.world.bodies[self.boards[k]];
+        point_from_rapier(body.position().transform_point(Vector::new(self.half_spacing[k], 0.0)))
+    }
+
+    /// World position (m) of the kinematic head body.
+    pub fn head_position(&self) -> Point2<f64> {
+        point_from_rapier(self.world.bodies[self.head].translation())
+    }
+}
