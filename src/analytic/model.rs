@@ -79,19 +79,34 @@ impl<'a> AnalyticModel<'a> {
         Ok(st)
     }
 
-    /// States at every time of `times` (s), in order. Chunks of consecutive
-    /// times are solved in parallel, each warm-started from its previous
-    /// instant; the result does not depend on the number of threads beyond
-    /// round-off of the final Newton step (below 1e-13 m).
+    /// States at every time of `times` (s), in order. The times are split
+    /// into one run of consecutive instants per thread, solved in parallel;
+    /// within a run each instant is warm-started from the previous two
+    /// (their handle offsets extrapolated linearly in time). The result does
+    /// not depend on the number of threads beyond round-off of the final
+    /// Newton step (below 1e-13 m).
     pub fn trajectory(&self, times: &[Second]) -> Result<Vec<ChainState>, ModelError> {
-        const CHUNK: usize = 16;
+        let chunk = times.len().div_ceil(rayon::current_num_threads()).max(8);
         let chunks: Vec<Result<Vec<ChainState>, ModelError>> = times
-            .par_chunks(CHUNK)
+            .par_chunks(chunk)
             .map(|chunk| {
                 let mut states: Vec<ChainState> = Vec::with_capacity(chunk.len());
+                let mut guess = ChainState::default();
                 for &t in chunk {
                     let mut st = ChainState::default();
-                    self.state_into(t, states.last(), &mut st)?;
+                    let warm = match states.as_slice() {
+                        [.., a, b, c] => {
+                            extrapolate3(a, b, c, t, &mut guess);
+                            Some(&guess)
+                        }
+                        [a, b] => {
+                            extrapolate(a, b, t, &mut guess);
+                            Some(&guess)
+                        }
+                        [b] => Some(b),
+                        [] => None,
+                    };
+                    self.state_into(t, warm, &mut st)?;
                     states.push(st);
                 }
                 Ok(states)
@@ -103,4 +118,36 @@ impl<'a> AnalyticModel<'a> {
         }
         Ok(all)
     }
+}
+
+/// A warm start for time `t` from the states `a` and `b` at two earlier
+/// instants: each handle's parameter extrapolated linearly in time (only
+/// `q` is filled; the solver uses nothing else of a warm state).
+pub(crate) fn extrapolate(a: &ChainState, b: &ChainState, t: Second, out: &mut ChainState) {
+    let span = b.t - a.t;
+    let lambda = if span != 0.0 { (t - b.t) / span } else { 0.0 };
+    out.t = t;
+    out.q.clear();
+    out.q
+        .extend(a.q.iter().zip(&b.q).map(|(qa, qb)| qb + lambda * (qb - qa)));
+}
+
+/// Like [`extrapolate`], quadratically from three earlier states (Lagrange
+/// interpolation through them, evaluated at `t`).
+pub(crate) fn extrapolate3(a: &ChainState, b: &ChainState, c: &ChainState, t: Second, out: &mut ChainState) {
+    let (ta, tb, tc) = (a.t, b.t, c.t);
+    if ta == tb || tb == tc || ta == tc {
+        return extrapolate(b, c, t, out);
+    }
+    let la = (t - tb) * (t - tc) / ((ta - tb) * (ta - tc));
+    let lb = (t - ta) * (t - tc) / ((tb - ta) * (tb - tc));
+    let lc = (t - ta) * (t - tb) / ((tc - ta) * (tc - tb));
+    out.t = t;
+    out.q.clear();
+    out.q.extend(
+        a.q.iter()
+            .zip(&b.q)
+            .zip(&c.q)
+            .map(|((qa, qb), qc)| la * qa + lb * qb + lc * qc),
+    );
 }

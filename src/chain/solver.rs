@@ -18,7 +18,7 @@
 
 use super::ChainState;
 use crate::numeric::{newton_bracketed, Tolerance};
-use crate::path::Path;
+use crate::path::{Path, PathSample};
 use crate::units::Meter;
 
 /// Why the chain could not be placed.
@@ -75,22 +75,43 @@ pub fn solve_chain(
     out.position[0] = head.point;
     out.tangent[0] = head.tangent();
     let warm = warm.filter(|w| w.len() == n);
-    for i in 0..n - 1 {
+    for (i, &spacing) in spacings.iter().enumerate() {
         let guess = match warm {
             Some(w) => out.q[i] + (w.q[i + 1] - w.q[i]),
-            None => path.q_of_s(out.s[i] - spacings[i]),
+            None => path.q_of_s(out.s[i] - spacing),
         };
-        let q = place_one(path, out, i, spacings[i], Some(guess), tol)?;
-        let smp = path.sample(q);
-        out.q[i + 1] = q;
-        out.s[i + 1] = path.s_of_q(q);
-        out.position[i + 1] = smp.point;
-        out.tangent[i + 1] = smp.tangent();
+        let root = place_one(path, out, i, spacing, Some(guess), tol)?;
+        out.q[i + 1] = root.q;
+        out.s[i + 1] = root.s;
+        out.position[i + 1] = root.sample.point;
+        out.tangent[i + 1] = root.sample.tangent();
     }
     Ok(())
 }
 
-/// Places handle i+1 behind handle i; returns its native parameter.
+/// A placed handle: its parameter, arc length and path sample.
+struct Placed {
+    q: f64,
+    s: Meter,
+    sample: PathSample,
+}
+
+impl Placed {
+    fn at(path: &dyn Path, q: f64) -> Self {
+        Self {
+            q,
+            s: path.s_of_q(q),
+            sample: path.sample(q),
+        }
+    }
+}
+
+/// Places handle i+1 behind handle i.
+///
+/// Newton's stopping rule: near a simple root the error after a step Δ is
+/// about C·Δ², C = F''/(2F'); the iterate is accepted once C·Δ² is below a
+/// tenth of the tolerance (or Δ itself is below it), which saves the
+/// confirming evaluation a plain |Δ| ≤ tol rule spends.
 fn place_one(
     path: &dyn Path,
     st: &ChainState,
@@ -98,50 +119,52 @@ fn place_one(
     spacing: Meter,
     guess: Option<f64>,
     tol: Tolerance,
-) -> Result<f64, ChainError> {
+) -> Result<Placed, ChainError> {
     let (q_min, _) = path.q_range();
     let qi = st.q[i];
     let si = st.s[i];
     let pi = st.position[i];
     let l2 = spacing * spacing;
-    let eval = |q: f64| {
-        let smp = path.sample(q);
-        let r = smp.point - pi;
-        (r.norm_squared() - l2, 2.0 * r.dot(&smp.dp))
-    };
     // Fast path: Newton from the warm guess, then the certificate.
     if let Some(mut q) = guess.filter(|g| g.is_finite() && *g < qi && *g >= q_min) {
         for _ in 0..12 {
-            let (f, df) = eval(q);
+            let smp = path.sample(q);
+            let r = smp.point - pi;
+            let f = r.norm_squared() - l2;
+            let df = 2.0 * r.dot(&smp.dp);
             if df == 0.0 || !f.is_finite() {
                 break;
             }
-            let next = q - f / df;
+            let step = f / df;
+            let next = q - step;
             if !(next < qi && next >= q_min) {
                 break;
             }
-            if (next - q).abs() <= tol.width(q) {
-                if certified_first(path, qi, si, spacing, next, pi) {
-                    return Ok(next);
+            let ddf = 2.0 * (smp.dp.norm_squared() + r.dot(&smp.ddp));
+            let c = (0.5 * ddf / df).abs();
+            if step.abs() <= tol.width(q) || c * step * step <= 0.1 * tol.width(next) {
+                let root = Placed::at(path, next);
+                if certified_first(path, qi, si, spacing, &root, pi) {
+                    return Ok(root);
                 }
                 break;
             }
             q = next;
         }
     }
-    march(path, st, i, spacing, tol)
+    march(path, st, i, spacing, tol).map(|q| Placed::at(path, q))
 }
 
-/// Whether the root at `q_root` is certainly the first one behind handle i.
+/// Whether the root `root` is certainly the first one behind handle i.
 fn certified_first(
     path: &dyn Path,
     qi: f64,
     si: Meter,
     spacing: Meter,
-    q_root: f64,
+    root: &Placed,
     pi: nalgebra::Point2<f64>,
 ) -> bool {
-    let sigma = si - path.s_of_q(q_root);
+    let sigma = si - root.s;
     if sigma < spacing * (1.0 - 1e-12) {
         return false;
     }
@@ -150,11 +173,11 @@ fn certified_first(
     if d_lo <= 0.0 {
         return false;
     }
-    let smp = path.sample(q_root);
+    let smp = &root.sample;
     let u = (smp.point - pi) / spacing;
     // d'(σ) = u·(−T): moving back along the path lengthens the chord.
-    let d_prime = -u.dot(&smp.tangent());
-    let kappa = path.curvature_bound(q_root, qi);
+    let d_prime = -u.dot(&smp.dp) / smp.dp.norm();
+    let kappa = path.curvature_bound(root.q, qi);
     excess * (1.0 / d_lo + kappa) <= d_prime
 }
 

@@ -48,9 +48,11 @@ impl BoardTwist {
 }
 
 /// Twist of every board from the handle velocities (speeds must be filled).
+/// A partial state (fewer handles than the dragon has) gives the twists of
+/// the boards it holds.
 pub fn board_twists(state: &ChainState, dragon: &DragonSpec, out: &mut Vec<BoardTwist>) {
     out.clear();
-    for k in 0..dragon.board_count() {
+    for k in 0..dragon.board_count().min(state.len().saturating_sub(1)) {
         let vf = state.tangent[k] * state.speed[k];
         let vr = state.tangent[k + 1] * state.speed[k + 1];
         let d = state.position[k] - state.position[k + 1];

@@ -116,7 +116,9 @@ mod tests {
             )
         };
         let cub = Cuboid::new(parry2d_f64::math::Vector::new(1.0, 0.15));
-        let dist = parry2d_f64::query::distance(&iso(&a), &cub, &iso(&b), &cub).unwrap();
+        let dist = parry2d_f64::query::distance(&iso(&a), &cub, &iso(&b), &cub)
+            .unwrap()
+            .distance;
         assert!(g <= dist + 1e-12, "SAT gap {g} must bound distance {dist}");
         assert!(g > 0.0 && dist > 0.0);
     }

@@ -106,8 +106,18 @@ impl Spiral {
     }
 
     /// Arc length (m) from the centre to polar angle θ ≥ 0, in closed form.
+    ///
+    /// For θ ≥ 1, asinh θ is evaluated as ln(θ + √(1+θ²)), which reuses the
+    /// square root and loses nothing to cancellation there (`f64::asinh`
+    /// goes through `hypot` and `ln_1p`, three times dearer).
     pub fn arc_length_from_centre(&self, theta: Radian) -> Meter {
-        0.5 * self.b * (theta * (1.0 + theta * theta).sqrt() + theta.asinh())
+        let root = (1.0 + theta * theta).sqrt();
+        let asinh = if theta >= 1.0 {
+            (theta + root).ln()
+        } else {
+            theta.asinh()
+        };
+        0.5 * self.b * (theta * root + asinh)
     }
 
     /// Polar angle θ ≥ 0 at arc length `len` ≥ 0 (m) from the centre:
@@ -152,7 +162,7 @@ impl Spiral {
     /// |κ| (1/m) at polar angle θ ≥ 0.
     pub fn curvature_at_theta(&self, theta: Radian) -> PerMeter {
         let t2 = theta * theta;
-        (t2 + 2.0) / (self.b * (t2 + 1.0).powf(1.5))
+        (t2 + 2.0) / (self.b * (t2 + 1.0) * (t2 + 1.0).sqrt())
     }
 }
 
