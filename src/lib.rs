@@ -25,6 +25,7 @@ pub mod cli;
 pub mod compare;
 pub mod dragon;
 pub mod engine;
+pub mod motion;
 pub mod numeric;
 pub mod output;
 pub mod path;

@@ -3,9 +3,9 @@
 //! board-overlap tests with a time of first contact found by root finding.
 
 mod collision;
-mod head;
 mod model;
 
 pub use self::collision::{first_contact, min_separation, Contact, ContactOptions, PairGap};
-pub use self::head::{HeadError, HeadIntegrator, HeadMotion};
+// Head motion is shared with the engine model; re-exported here for convenience.
+pub use crate::motion::{HeadError, HeadIntegrator, HeadMotion};
 pub use self::model::{AnalyticModel, ModelError};

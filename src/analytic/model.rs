@@ -1,7 +1,7 @@
 //! `AnalyticModel`: the chain at any instant, and trajectories over a grid
 //! of instants (solved in parallel chunks, each warm-started in time).
 
-use super::{HeadError, HeadMotion};
+use crate::motion::{HeadError, HeadMotion};
 use crate::chain::{handle_speeds, solve_chain, ChainError, ChainState};
 use crate::dragon::DragonSpec;
 use crate::numeric::Tolerance;

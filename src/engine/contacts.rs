@@ -152,7 +152,7 @@ impl ContactWatch {
 #[cfg(test)]
 mod test {
     use super::pair_distance;
-    use crate::analytic::{HeadIntegrator, HeadMotion};
+    use crate::motion::{HeadIntegrator, HeadMotion};
     use crate::dragon::DragonSpec;
     use crate::engine::{EngineModel, EngineSettings};
     use crate::path::Spiral;

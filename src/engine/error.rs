@@ -1,7 +1,7 @@
 //! `EngineError`: why the engine model stopped. Every variant names the
 //! simulated time, the board (0-based) and the figure that failed.
 
-use crate::analytic::HeadError;
+use crate::motion::HeadError;
 use crate::chain::ChainError;
 use crate::units::{Meter, Second};
 

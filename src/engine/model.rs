@@ -13,7 +13,7 @@ use super::health::{self, HealthFigures};
 use super::projection::OnPath;
 use super::world::ChainWorld;
 use super::{EngineContact, EngineError, EngineSettings};
-use crate::analytic::HeadMotion;
+use crate::motion::HeadMotion;
 use crate::chain::{handle_speeds, solve_chain, ChainState};
 use crate::dragon::DragonSpec;
 use crate::numeric::Tolerance;

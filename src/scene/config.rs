@@ -2,7 +2,7 @@
 //!
 //! Every number is SI: metres, seconds, metres per second, radians.
 
-use crate::analytic::HeadIntegrator;
+use crate::motion::HeadIntegrator;
 use crate::dragon::BoardSpec;
 use crate::path::SpiralDirection;
 use serde::{Deserialize, Serialize};

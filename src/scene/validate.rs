@@ -6,7 +6,7 @@ use super::config::{
     DragonConfig, EngineConfig, EnginePreset, HeadStart, OutputConfig, PathConfig, SceneConfig, StudyConfig,
 };
 use super::locate_field;
-use crate::analytic::HeadIntegrator;
+use crate::motion::HeadIntegrator;
 use crate::dragon::{BoardSpec, DragonSpec};
 use crate::engine::EngineSettings;
 use crate::path::{Path, Spiral};

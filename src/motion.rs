@@ -1,4 +1,6 @@
-//! The head's front handle moved along the path at constant speed.
+//! The head's front handle moved along the path at constant speed: the
+//! input both models share (the analytic and engine models never import
+//! each other).
 //!
 //! Two methods give its native parameter q(t):
 //! - closed form: s(t) = s₀ + v·t, then q = q(s) by the path's inverse arc
