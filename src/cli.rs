@@ -1,8 +1,13 @@
 //! The command line: parse, load and check every scene, run, then write.
 //! Nothing is written unless every scene ran.
 
+use crate::analytic::{AnalyticModel, HeadMotion};
 use crate::compare::{compare_states, comparison_csv};
-use crate::output::{human_summary, report_files, summary_json, write_report};
+use crate::output::{
+    dragon_picture, human_summary, report_animation, report_files, report_pictures, summary_json, write_report,
+    animation_html, error_plot, write_file_atomic, Animation, AnimationModel, DragonPicture, ImageFormat,
+    DEFAULT_PICTURE_SIZE,
+};
 use crate::run::{run_analytic, run_engine};
 use crate::scene::{load_scene, parse_set, Labels, Override};
 use crate::sweep::{sweep, sweep_csv};
@@ -43,6 +48,37 @@ pub enum Command {
         /// Which model runs the scenes.
         #[arg(long, value_enum, default_value_t = Model::Analytic)]
         model: Model,
+        /// Also draw pictures in this format: the dragon at the start and at
+        /// the end (or the first contact, the pair in red), trajectories of
+        /// the report handles and every handle's speed.
+        #[arg(long, value_enum)]
+        pictures: Option<ImageFormat>,
+        /// Also write animation.html, a self-contained page that plays the run.
+        #[arg(long)]
+        animate: bool,
+    },
+    /// Draw the dragon of a scene at one time as an SVG or PNG picture.
+    Render {
+        /// Scene file (RON).
+        scene: PathBuf,
+        /// Time (s); default: the first contact of a contact study (the pair
+        /// in red), else the scene's start.
+        #[arg(long = "at", short = 't', visible_alias = "time")]
+        time: Option<f64>,
+        /// Picture file; its extension (.svg or .png) chooses the format.
+        #[arg(long, short)]
+        out: PathBuf,
+    },
+    /// Write the animation page of a scene: one HTML file that plays it.
+    Animate {
+        /// Scene file (RON).
+        scene: PathBuf,
+        /// HTML file to write.
+        #[arg(long, short)]
+        out: PathBuf,
+        /// Also run the engine model and draw it over the analytic one.
+        #[arg(long)]
+        engine: bool,
     },
     /// Run a scene with both models on the same samples and measure the
     /// difference; writes OUT/<scene file stem>-compare/.
@@ -111,6 +147,8 @@ pub fn run() -> anyhow::Result<()> {
             labels,
             quiet,
             model,
+            pictures,
+            animate,
         } => {
             let loaded = scenes.iter().map(|p| load_scene(p)).collect::<Result<Vec<_>, _>>()?;
             let mut outputs = Vec::new();
@@ -119,8 +157,19 @@ pub fn run() -> anyhow::Result<()> {
                     Model::Analytic => run_analytic(scene)?,
                     Model::Engine => run_engine(scene)?.0,
                 };
-                let files = report_files(&report, labels.unwrap_or(report.outputs.labels))
+                let mut files = report_files(&report, labels.unwrap_or(report.outputs.labels))
                     .with_context(|| format!("preparing the output of {}", scene.file))?;
+                if let Some(format) = pictures.or(report.outputs.pictures) {
+                    files.extend(
+                        report_pictures(&report, Some(scene.path.as_ref()), format)
+                            .with_context(|| format!("drawing the pictures of {}", scene.file))?,
+                    );
+                }
+                if animate || report.outputs.animation {
+                    let html = report_animation(&report, Some(scene.path.as_ref()))
+                        .with_context(|| format!("making the animation of {}", scene.file))?;
+                    files.push(("animation.html".to_string(), html.into_bytes()));
+                }
                 outputs.push((report, files));
             }
             for (report, files) in &outputs {
@@ -174,6 +223,14 @@ pub fn run() -> anyhow::Result<()> {
                 "comparison.csv".to_string(),
                 comparison_csv(&c).context("writing comparison.csv")?,
             )];
+            let pos: Vec<(f64, f64)> = c.per_time.iter().map(|&(t, p, _)| (t, p)).collect();
+            let speed: Vec<(f64, f64)> = c.per_time.iter().map(|&(t, _, v)| (t, v)).collect();
+            if pos.iter().any(|p| p.1 > 0.0) {
+                files.push((
+                    "error.svg".to_string(),
+                    error_plot(&pos, &speed, ImageFormat::Svg, (1000, 600)).context("drawing error.svg")?,
+                ));
+            }
             let mut bytes = serde_json::to_vec_pretty(&summary).context("writing summary.json")?;
             bytes.push(b'\n');
             files.push(("summary.json".to_string(), bytes));
@@ -192,6 +249,64 @@ pub fn run() -> anyhow::Result<()> {
             if json {
                 println!("{summary}");
             }
+            Ok(())
+        }
+        Command::Render { scene, time, out } => {
+            let format = ImageFormat::from_path(&out)
+                .with_context(|| format!("{}: the picture's name must end in .svg or .png", out.display()))?;
+            let scene = load_scene(&scene)?;
+            let (state, highlight) = match time {
+                Some(t) => {
+                    let head = HeadMotion::new(
+                        scene.path.as_ref(),
+                        scene.head_q0,
+                        scene.head_speed,
+                        scene.integrator,
+                        scene.times[0],
+                        scene.t_end.max(t),
+                    );
+                    let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head);
+                    let st = model.state(t).map_err(|e| crate::run::model_error(&scene, e))?;
+                    (st, None)
+                }
+                None => {
+                    let report = run_analytic(&scene)?;
+                    match report.contact {
+                        Some(c) => (c.state, Some((c.boards.0 - 1, c.boards.1 - 1))),
+                        None => (
+                            report.states.into_iter().next().context("the scene has no samples")?,
+                            None,
+                        ),
+                    }
+                }
+            };
+            let picture = DragonPicture {
+                path: Some(scene.path.as_ref()),
+                highlight,
+                title: Some(&scene.name),
+                ..DragonPicture::new(&scene.dragon, &state)
+            };
+            let bytes = dragon_picture(&picture, format, DEFAULT_PICTURE_SIZE).context("drawing the picture")?;
+            write_file_atomic(&out, &bytes)?;
+            eprintln!("t = {} s drawn to {}", state.t, out.display());
+            Ok(())
+        }
+        Command::Animate { scene, out, engine } => {
+            let scene = load_scene(&scene)?;
+            let report = run_analytic(&scene)?;
+            let html = if engine {
+                let (eng, _) = run_engine(&scene)?;
+                let models = [AnimationModel::from_report(&report), AnimationModel::from_report(&eng)];
+                animation_html(&Animation {
+                    path: Some(scene.path.as_ref()),
+                    ..Animation::new(&report.name, &report.dragon, &models)
+                })
+            } else {
+                report_animation(&report, Some(scene.path.as_ref()))
+            }
+            .context("making the animation")?;
+            write_file_atomic(&out, html.as_bytes())?;
+            eprintln!("{} samples animated in {}", report.states.len(), out.display());
             Ok(())
         }
         Command::Sweep {

@@ -83,7 +83,15 @@ fn chinese_labels_follow_the_contest_template() {
     let scene = write_scene(dir.path(), "tiny.ron", TINY);
     let out = dir.path().join("out");
     cargo_bin_cmd!("benchdragon")
-        .args(["run", scene.to_str().unwrap(), "--out", out.to_str().unwrap(), "--labels", "zh", "-q"])
+        .args([
+            "run",
+            scene.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--labels",
+            "zh",
+            "-q",
+        ])
         .assert()
         .success();
     let mut wb: Xlsx<_> = open_workbook(out.join("tiny/result1.xlsx")).unwrap();
@@ -98,7 +106,10 @@ fn chinese_labels_follow_the_contest_template() {
 #[test]
 fn a_syntax_error_names_the_line() {
     // The closing parenthesis of `time` is missing: the reader notices at `study`.
-    fails_with(&TINY.replace("step: 1.0),", "step: 1.0"), &["bad.ron:8:5:", "Expected comma"]);
+    fails_with(
+        &TINY.replace("step: 1.0),", "step: 1.0"),
+        &["bad.ron:8:5:", "Expected comma"],
+    );
 }
 
 #[test]
@@ -113,14 +124,20 @@ fn a_wrong_type_is_named() {
 
 #[test]
 fn a_non_positive_pitch_is_refused() {
-    fails_with(&TINY.replace("pitch: 0.55", "pitch: -0.55"), &["bad.ron:5:", "path.pitch", "> 0"]);
+    fails_with(
+        &TINY.replace("pitch: 0.55", "pitch: -0.55"),
+        &["bad.ron:5:", "path.pitch", "> 0"],
+    );
     fails_with(&TINY.replace("pitch: 0.55", "pitch: 0.0"), &["path.pitch"]);
 }
 
 #[test]
 fn a_non_finite_number_is_refused() {
     fails_with(&TINY.replace("pitch: 0.55", "pitch: NaN"), &["path.pitch", "finite"]);
-    fails_with(&TINY.replace("speed: 1.0", "speed: inf"), &["bad.ron:6:", "head.speed", "finite"]);
+    fails_with(
+        &TINY.replace("speed: 1.0", "speed: inf"),
+        &["bad.ron:6:", "head.speed", "finite"],
+    );
 }
 
 #[test]
@@ -143,12 +160,18 @@ fn a_start_the_dragon_cannot_trail_behind_is_refused() {
 
 #[test]
 fn a_head_that_reaches_the_centre_is_refused() {
-    fails_with(&TINY.replace("end: 10.0", "end: 500.0"), &["bad.ron:7:", "time.end", "centre"]);
+    fails_with(
+        &TINY.replace("end: 10.0", "end: 500.0"),
+        &["bad.ron:7:", "time.end", "centre"],
+    );
 }
 
 #[test]
 fn a_start_point_off_the_path_is_refused() {
-    fails_with(&TINY.replace("Turn(16.0)", "Point(8.8, 0.1)"), &["head.start", "not on the path"]);
+    fails_with(
+        &TINY.replace("Turn(16.0)", "Point(8.8, 0.1)"),
+        &["head.start", "not on the path"],
+    );
 }
 
 #[test]
@@ -158,7 +181,13 @@ fn one_bad_scene_writes_nothing_for_the_good_ones() {
     let bad = write_scene(dir.path(), "bad.ron", &TINY.replace("end: 10.0", "end: 500.0"));
     let out = dir.path().join("out");
     cargo_bin_cmd!("benchdragon")
-        .args(["run", good.to_str().unwrap(), bad.to_str().unwrap(), "--out", out.to_str().unwrap()])
+        .args([
+            "run",
+            good.to_str().unwrap(),
+            bad.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ])
         .assert()
         .failure();
     let left: Vec<_> = std::fs::read_dir(&out).map(|d| d.collect()).unwrap_or_default();
@@ -172,4 +201,85 @@ fn a_missing_scene_file_is_an_error() {
         .assert()
         .failure()
         .stderr(predicate::str::contains("no/such/scene.ron"));
+}
+
+#[test]
+fn render_draws_a_picture_at_a_time() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write_scene(dir.path(), "tiny.ron", TINY);
+    let png = dir.path().join("dragon.png");
+    cargo_bin_cmd!("benchdragon")
+        .args(["render", scene.to_str().unwrap(), "--at", "5", "-o", png.to_str().unwrap()])
+        .assert()
+        .success();
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    let svg = dir.path().join("dragon.svg");
+    cargo_bin_cmd!("benchdragon")
+        .args(["render", scene.to_str().unwrap(), "-o", svg.to_str().unwrap()])
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert_eq!(text.matches("<polygon").count(), 5, "one polygon per board");
+}
+
+#[test]
+fn render_refuses_an_unknown_picture_format_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write_scene(dir.path(), "tiny.ron", TINY);
+    let out = dir.path().join("dragon.gif");
+    cargo_bin_cmd!("benchdragon")
+        .args(["render", scene.to_str().unwrap(), "-o", out.to_str().unwrap()])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains(".svg or .png"));
+    assert!(!out.exists());
+}
+
+#[test]
+fn animate_writes_one_self_contained_page() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write_scene(dir.path(), "tiny.ron", TINY);
+    let html = dir.path().join("dragon.html");
+    cargo_bin_cmd!("benchdragon")
+        .args(["animate", scene.to_str().unwrap(), "-o", html.to_str().unwrap(), "--engine"])
+        .assert()
+        .success();
+    let page = std::fs::read_to_string(&html).unwrap();
+    assert!(page.contains("<canvas"));
+    assert!(!page.contains("src=\"http") && !page.contains("href=\"http"), "no external resources");
+    assert!(page.contains("\"engine\"") && page.contains("\"analytic\""), "both models drawn");
+}
+
+#[test]
+fn run_writes_pictures_and_the_animation_when_asked() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write_scene(dir.path(), "tiny.ron", TINY);
+    let out = dir.path().join("out");
+    cargo_bin_cmd!("benchdragon")
+        .args(["run", scene.to_str().unwrap(), "--out", out.to_str().unwrap(), "--pictures", "svg", "--animate"])
+        .assert()
+        .success();
+    for f in ["dragon_start.svg", "dragon_end.svg", "trajectories.svg", "speeds.svg", "animation.html"] {
+        assert!(out.join("tiny").join(f).exists(), "{f} missing");
+    }
+}
+
+#[test]
+fn compare_writes_errors_and_a_plot() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write_scene(dir.path(), "tiny.ron", TINY);
+    let out = dir.path().join("out");
+    let stdout = cargo_bin_cmd!("benchdragon")
+        .args(["compare", scene.to_str().unwrap(), "--out", out.to_str().unwrap(), "--json"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let v: serde_json::Value = serde_json::from_str(String::from_utf8(stdout).unwrap().trim()).unwrap();
+    assert!(v["max_position_error"].as_f64().unwrap() < 1e-5, "{v}");
+    for f in ["comparison.csv", "summary.json", "error.svg"] {
+        assert!(out.join("tiny-compare").join(f).exists(), "{f} missing");
+    }
 }

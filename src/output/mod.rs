@@ -1,15 +1,31 @@
 //! Writers: the tidy trajectory CSV, the contest workbooks, the JSON
-//! summary and the human summary, each into bytes, and a directory writer
-//! that makes a scene's output folder appear whole or not at all.
+//! summary and the human summary, each into bytes, a directory writer
+//! that makes a scene's output folder appear whole or not at all, pictures
+//! (SVG or PNG) and a self-contained HTML animation.
 
+mod animate;
 mod csv;
 mod dir;
+mod plot;
+mod plot_dragon;
+mod plot_heatmap;
+mod plot_lines;
+mod plot_report;
 mod summary;
 mod table;
 mod xlsx;
 
+pub use self::animate::{
+    animation_html, page_data, report_animation, AnimateError, Animation, AnimationContact, AnimationModel,
+    DEFAULT_MAX_FRAMES,
+};
 pub use self::csv::trajectory_csv;
-pub use self::dir::{report_files, write_report, OutputError};
+pub use self::dir::{report_files, write_file_atomic, write_report, OutputError};
+pub use self::plot::{ImageFormat, PlotError, DEFAULT_PICTURE_SIZE};
+pub use self::plot_dragon::{dragon_picture, DragonPicture, HIGHLIGHT_FILL};
+pub use self::plot_heatmap::{speed_heatmap, LEVELS};
+pub use self::plot_lines::{error_plot, trajectory_plot};
+pub use self::plot_report::{picture_handles, report_pictures};
 pub use self::summary::{human_summary, summary_json};
 pub use self::table::{ContactReport, Report, ReportRow};
 pub use self::xlsx::{contact_workbook, trajectory_workbook};

@@ -3,6 +3,7 @@
 //! Every number is SI: metres, seconds, metres per second, radians.
 
 use crate::motion::HeadIntegrator;
+use crate::output::ImageFormat;
 use crate::dragon::BoardSpec;
 use crate::path::SpiralDirection;
 use serde::{Deserialize, Serialize};
@@ -246,6 +247,14 @@ pub struct OutputConfig {
     /// Label language of the workbook (default: `En`; `--labels` overrides).
     #[serde(default)]
     pub labels: Labels,
+    /// Draw pictures in this format, `Svg` or `Png`: the dragon at the start
+    /// and at the end or first contact, trajectories and speeds (default: none).
+    #[serde(default)]
+    pub pictures: Option<ImageFormat>,
+    /// Write `animation.html`, a self-contained page that plays the run
+    /// (default: `false`).
+    #[serde(default)]
+    pub animation: bool,
 }
 
 fn default_true() -> bool {
@@ -258,6 +267,8 @@ impl Default for OutputConfig {
             trajectory_csv: true,
             xlsx: None,
             labels: Labels::En,
+            pictures: None,
+            animation: false,
         }
     }
 }
