@@ -31,5 +31,7 @@ pub mod output;
 pub mod path;
 pub mod run;
 pub mod scene;
+pub mod studies;
 pub mod sweep;
+pub mod turnaround;
 pub mod units;

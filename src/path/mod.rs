@@ -9,8 +9,12 @@
 //! Symbols: θ polar angle (rad), b = p/(2π) spiral constant (m/rad), s arc
 //! length (m), κ curvature (1/m).
 
+mod composite;
+mod segment;
 mod spiral;
 
+pub use self::composite::{CompositeError, CompositePath, JointTolerance, PathPiece};
+pub use self::segment::{Arc, Line};
 pub use self::spiral::{Spiral, SpiralDirection};
 
 use crate::units::{Meter, PerMeter};

@@ -1,0 +1,46 @@
+//! The contest's questions 3–5 as library functions, each returning a
+//! result struct with its figures:
+//! - [`min_pitch()`] (question 3): the smallest pitch that lets the head coil
+//!   in to the turnaround circle without a collision;
+//! - [`turnaround`] (question 4): the S-curve, its trajectory table, and
+//!   whether another S-curve is shorter;
+//! - [`speed_limit`] (question 5): the largest head speed that keeps every
+//!   handle at or below a speed limit.
+
+mod clearance;
+pub mod min_pitch;
+mod minimize;
+pub mod speed_limit;
+pub mod turnaround;
+
+pub use self::clearance::{window_clearance, ClearanceOptions, WindowClearance};
+pub use self::min_pitch::{coil_in_clearance, min_pitch, Clearance, MinPitchOptions, MinPitchResult};
+pub use self::minimize::{brent_max, brent_min, Extremum};
+pub use self::speed_limit::{max_head_speed, SpeedLimitOptions, SpeedLimitResult};
+pub use self::turnaround::{
+    q4_trajectory, shortening_study, ShorteningOptions, ShorteningRow, ShorteningStudy, TurnaroundTrajectory,
+};
+
+use crate::analytic::ModelError;
+use crate::turnaround::TurnaroundError;
+
+/// Why a study could not be completed.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum StudyError {
+    /// The model could not place the dragon.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// The turnaround could not be built.
+    #[error(transparent)]
+    Turnaround(#[from] TurnaroundError),
+    /// A search found no sign change where one was needed.
+    #[error("{what}: no sign change on [{lo}, {hi}]")]
+    NoBracket {
+        /// What was searched.
+        what: &'static str,
+        /// Lower end searched.
+        lo: f64,
+        /// Upper end searched.
+        hi: f64,
+    },
+}
