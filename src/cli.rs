@@ -159,13 +159,14 @@ pub fn run() -> anyhow::Result<()> {
                 };
                 let mut files = report_files(&report, labels.unwrap_or(report.outputs.labels))
                     .with_context(|| format!("preparing the output of {}", scene.file))?;
-                if let Some(format) = pictures.or(report.outputs.pictures) {
+                let drawable = !report.states.is_empty();
+                if let Some(format) = pictures.or(report.outputs.pictures).filter(|_| drawable) {
                     files.extend(
                         report_pictures(&report, Some(scene.path.as_ref()), format)
                             .with_context(|| format!("drawing the pictures of {}", scene.file))?,
                     );
                 }
-                if animate || report.outputs.animation {
+                if (animate || report.outputs.animation) && drawable {
                     let html = report_animation(&report, Some(scene.path.as_ref()))
                         .with_context(|| format!("making the animation of {}", scene.file))?;
                     files.push(("animation.html".to_string(), html.into_bytes()));

@@ -8,6 +8,8 @@ use crate::chain::{ChainError, ChainState};
 use crate::engine::{EngineError, EngineModel};
 use crate::output::{ContactReport, Report, ReportRow};
 use crate::scene::{Scene, SceneError, Study};
+use crate::studies::{max_head_speed, min_pitch, shortening_study, StudyError};
+use serde_json::json;
 
 /// Runs `scene` with the analytic model.
 pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
@@ -31,6 +33,93 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
                 let st = model.state(t).map_err(|e| model_error(scene, e))?;
                 report.rows.extend(rows_at(scene, &st));
             }
+        }
+        Study::Turnaround {
+            report_times,
+            shortening,
+            ..
+        } => {
+            report.states = model.trajectory(&scene.times).map_err(|e| model_error(scene, e))?;
+            for &t in report_times {
+                let st = model.state(t).map_err(|e| model_error(scene, e))?;
+                report.rows.extend(rows_at(scene, &st));
+            }
+            scurve_figures(scene, &mut report);
+            if let Some(opts) = shortening {
+                let study = shortening_study(&scene.dragon, opts).map_err(|e| study_error(scene, e))?;
+                let rows: Vec<_> = study
+                    .rows
+                    .iter()
+                    .map(|r| {
+                        json!({
+                            "ratio": r.ratio,
+                            "entry_radius": r.entry_radius,
+                            "radii": r.radii,
+                            "length": r.length,
+                            "fits_circle": r.fits_circle,
+                            "collision_free": r.collision_free,
+                            "traversable": r.traversable,
+                            "min_gap": r.min_gap.map(|g| g.0),
+                        })
+                    })
+                    .collect();
+                report.figures.push(("shortening".into(), json!(rows)));
+                report.figures.push(("length_spread_over_ratio".into(), json!(study.length_spread_over_ratio)));
+                report.figures.push(("shortening_conclusion".into(), json!(study.conclusion)));
+                let mut md = study.markdown();
+                md.push_str(&format!("\n{}\n", study.conclusion));
+                report.extra_files.push(("shortening.md".into(), md.into_bytes()));
+            }
+        }
+        Study::MinPitch { options } => {
+            let r = min_pitch(&scene.dragon, options).map_err(|e| study_error(scene, e))?;
+            report.figures.push(("min_pitch".into(), json!(r.min_pitch)));
+            report.figures.push(("monotone".into(), json!(r.monotone)));
+            report.figures.push((
+                "critical".into(),
+                json!({
+                    "pitch": r.critical.pitch,
+                    "min_gap": r.critical.min_gap,
+                    "time": r.critical.time,
+                    "boards": [r.critical.boards.0 + 1, r.critical.boards.1 + 1],
+                    "head_radius": r.critical.head_radius,
+                }),
+            ));
+            report.figures.push(("scan_range".into(), json!([options.scan.0, options.scan.1, options.scan_step])));
+            let mut csv = String::from("pitch,min_gap,time,board_a,board_b,head_radius,feasible\n");
+            for c in &r.scan {
+                csv.push_str(&format!(
+                    "{},{:.12},{:.9},{},{},{:.9},{}\n",
+                    c.pitch,
+                    c.min_gap,
+                    c.time,
+                    c.boards.0 + 1,
+                    c.boards.1 + 1,
+                    c.head_radius,
+                    c.feasible()
+                ));
+            }
+            report.extra_files.push(("scan.csv".into(), csv.into_bytes()));
+        }
+        Study::MaxHeadSpeed { options } => {
+            let sc = scene
+                .scurve
+                .as_ref()
+                .ok_or_else(|| scene.error("path", "the MaxHeadSpeed study needs a Turnaround path"))?;
+            let path = sc.path().map_err(|e| scene.error("path", e))?;
+            let r = max_head_speed(&path, sc.length(), &scene.dragon, options).map_err(|e| study_error(scene, e))?;
+            scurve_figures(scene, &mut report);
+            report.figures.push(("max_head_speed".into(), json!(r.max_head_speed)));
+            report.figures.push(("peak_time".into(), json!(r.peak_time)));
+            report.figures.push(("peak_handle".into(), json!(r.peak_handle)));
+            report.figures.push(("peak_handles".into(), json!([r.peak_handles.0, r.peak_handles.1])));
+            report.figures.push(("peak_speed_ratio".into(), json!(r.peak_ratio)));
+            report.figures.push(("peak_time_at_unit_speed".into(), json!(r.peak_time_unit_speed)));
+            report.figures.push((
+                "grid_peak".into(),
+                json!({"ratio": r.grid_peak.0, "time": r.grid_peak.1, "handle": r.grid_peak.2}),
+            ));
+            report.figures.push(("speed_limit".into(), json!(options.speed_limit)));
         }
         Study::FirstContact { .. } => {
             let opts = ContactOptions {
@@ -94,7 +183,13 @@ pub fn run_engine(scene: &Scene) -> Result<(Report, EngineFigures), SceneError> 
         figures.steps += m.steps();
     };
     match &scene.study {
-        Study::Trajectory { report_times, .. } => {
+        Study::MinPitch { .. } | Study::MaxHeadSpeed { .. } => {
+            return Err(scene.error(
+                "study",
+                "the engine model runs Trajectory, FirstContact and Turnaround studies; run this one analytically",
+            ));
+        }
+        Study::Trajectory { report_times, .. } | Study::Turnaround { report_times, .. } => {
             let mut engine = new_engine()?;
             report.states = engine.run(&scene.times).map_err(|e| engine_error(scene, e))?;
             note(&engine);
@@ -148,6 +243,29 @@ pub fn engine_error(scene: &Scene, e: EngineError) -> SceneError {
         EngineError::Head(h) => model_error(scene, ModelError::Head(h)),
         EngineError::InitialChain { t, source } => model_error(scene, ModelError::Chain { t, source }),
         other => scene.error("engine", format!("the engine model stopped: {other}")),
+    }
+}
+
+/// The S-curve's figures: length, radii, centres, tangent points.
+fn scurve_figures(scene: &Scene, report: &mut Report) {
+    if let Some(sc) = &scene.scurve {
+        let pt = |p: nalgebra::Point2<f64>| json!([p.x, p.y]);
+        let [c1, c2] = sc.centres();
+        report.figures.push(("turnaround_length".into(), json!(sc.length())));
+        report.figures.push(("arc_radii".into(), json!(sc.radii())));
+        report.figures.push(("arc_lengths".into(), json!(sc.arc_lengths())));
+        report.figures.push(("arc_centres".into(), json!([pt(c1), pt(c2)])));
+        report.figures.push(("entry_point".into(), pt(sc.entry)));
+        report.figures.push(("arcs_tangent_point".into(), pt(sc.tangent_point)));
+        report.figures.push(("exit_point".into(), pt(sc.exit)));
+    }
+}
+
+/// A study failure in the scene's terms.
+pub fn study_error(scene: &Scene, e: StudyError) -> SceneError {
+    match e {
+        StudyError::Model(m) => model_error(scene, m),
+        other => scene.error("study", other),
     }
 }
 

@@ -45,6 +45,7 @@ pub fn report_files(report: &Report, labels: Labels) -> Result<Vec<(String, Vec<
         };
         files.push((format!("{stem}.xlsx"), bytes));
     }
+    files.extend(report.extra_files.iter().cloned());
     let mut json = serde_json::to_vec_pretty(&summary_json(report)).expect("JSON values always serialise");
     json.push(b'\n');
     files.push(("summary.json".to_string(), json));

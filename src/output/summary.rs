@@ -55,7 +55,12 @@ pub fn human_summary(report: &Report) -> String {
         let _ = writeln!(s, "  no contact within the time span");
     }
     for (k, v) in &report.figures {
-        let _ = writeln!(s, "  {k} = {v}");
+        let text = v.to_string();
+        if text.len() > 240 {
+            let _ = writeln!(s, "  {k} = (see summary.json)");
+        } else {
+            let _ = writeln!(s, "  {k} = {text}");
+        }
     }
     if !report.rows.is_empty() {
         let _ = writeln!(

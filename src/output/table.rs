@@ -55,6 +55,8 @@ pub struct Report {
     pub contact: Option<ContactReport>,
     /// Study figures beyond the rows (name, value), e.g. `min_pitch`.
     pub figures: Vec<(String, serde_json::Value)>,
+    /// Further files of the study (name, bytes), e.g. `scan.csv`.
+    pub extra_files: Vec<(String, Vec<u8>)>,
     /// What to write.
     pub outputs: OutputConfig,
 }
@@ -72,6 +74,7 @@ impl Report {
             rows: Vec::new(),
             contact: None,
             figures: Vec::new(),
+            extra_files: Vec::new(),
             outputs: scene.outputs.clone(),
         }
     }

@@ -144,6 +144,30 @@ pub enum PathConfig {
         #[serde(default)]
         mirrored: bool,
     },
+    /// Question 4's path: the coil-in spiral, an S-curve of two circular arcs
+    /// inside the turnaround circle, and the coil-out spiral (the coil-in's
+    /// central reflection walked outward). s = 0 where the S-curve starts.
+    Turnaround {
+        /// Pitch of both spirals (m), > 0.
+        pitch: f64,
+        /// Radius of the turnaround circle (m) (default: `4.5`).
+        #[serde(default = "default_circle_radius")]
+        circle_radius: f64,
+        /// Ratio of the first arc's radius to the second's (default: `2.0`).
+        #[serde(default = "default_ratio")]
+        ratio: f64,
+        /// Distance of the S-curve's start from the centre (m), on the coil-in
+        /// spiral (default: the circle radius).
+        #[serde(default)]
+        entry_radius: Option<f64>,
+    },
+}
+
+fn default_circle_radius() -> f64 {
+    4.5
+}
+fn default_ratio() -> f64 {
+    2.0
 }
 
 fn default_direction() -> SpiralDirection {
@@ -220,6 +244,59 @@ pub enum StudyConfig {
         #[serde(default)]
         report_handles: Option<Vec<usize>>,
     },
+    /// Question 3: the smallest pitch of the path's spiral for which the head
+    /// coils in from its start to the turnaround circle with no contact.
+    MinPitch {
+        /// Radius of the turnaround circle (m) (default: `4.5`).
+        #[serde(default = "default_circle_radius")]
+        circle_radius: f64,
+        /// Pitches scanned for feasibility (m) (default: `(0.30, 0.55)`).
+        #[serde(default = "default_scan")]
+        scan: (f64, f64),
+        /// Step of the scan (m) (default: `0.01`).
+        #[serde(default = "default_scan_step")]
+        scan_step: f64,
+        /// Accuracy of the pitch (m) (default: `1e-9`).
+        #[serde(default = "default_pitch_tol")]
+        tolerance: f64,
+    },
+    /// Question 4 on a `Turnaround` path: the S-curve's figures, the
+    /// trajectory over the time span, and optionally the study of other
+    /// S-curves (radius ratios × entry radii), each checked for collisions.
+    Turnaround {
+        /// Times (s) shown in the summary (default: none).
+        #[serde(default)]
+        report_times: Vec<f64>,
+        /// Handles shown in the summary (default as for `Trajectory`).
+        #[serde(default)]
+        report_handles: Option<Vec<usize>>,
+        /// Radius ratios of the shortening study (default: none, no study).
+        #[serde(default)]
+        ratios: Vec<f64>,
+        /// Entry radii (m) of the shortening study (default: the circle's).
+        #[serde(default)]
+        entry_radii: Vec<f64>,
+    },
+    /// Question 5 on a `Turnaround` path: the largest constant head speed for
+    /// which no handle exceeds `speed_limit` over the whole passage.
+    MaxHeadSpeed {
+        /// The speed no handle may exceed (m/s) (default: `2.0`).
+        #[serde(default = "default_speed_limit")]
+        speed_limit: f64,
+    },
+}
+
+fn default_scan() -> (f64, f64) {
+    (0.30, 0.55)
+}
+fn default_scan_step() -> f64 {
+    0.01
+}
+fn default_pitch_tol() -> f64 {
+    1e-9
+}
+fn default_speed_limit() -> f64 {
+    2.0
 }
 
 /// Language of the contest tables' labels.

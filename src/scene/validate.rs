@@ -9,6 +9,8 @@ use super::locate_field;
 use crate::motion::HeadIntegrator;
 use crate::dragon::{BoardSpec, DragonSpec};
 use crate::engine::EngineSettings;
+use crate::studies::{MinPitchOptions, ShorteningOptions, SpeedLimitOptions};
+use crate::turnaround::{SCurve, TurnaroundSpec};
 use crate::path::{Path, Spiral};
 use crate::units::{MeterPerSecond, Second};
 use std::fmt;
@@ -71,6 +73,25 @@ pub enum Study {
         /// Handles for the summary.
         report_handles: Vec<usize>,
     },
+    /// Question 3's minimum pitch.
+    MinPitch {
+        /// Search settings.
+        options: MinPitchOptions,
+    },
+    /// Question 4's turnaround.
+    Turnaround {
+        /// Times (s) for the summary.
+        report_times: Vec<Second>,
+        /// Handles for the summary.
+        report_handles: Vec<usize>,
+        /// The shortening study, if asked for.
+        shortening: Option<ShorteningOptions>,
+    },
+    /// Question 5's head-speed limit.
+    MaxHeadSpeed {
+        /// Search settings.
+        options: SpeedLimitOptions,
+    },
 }
 
 impl Study {
@@ -79,12 +100,18 @@ impl Study {
         match self {
             Study::Trajectory { .. } => "trajectory",
             Study::FirstContact { .. } => "first_contact",
+            Study::MinPitch { .. } => "min_pitch",
+            Study::Turnaround { .. } => "turnaround",
+            Study::MaxHeadSpeed { .. } => "max_head_speed",
         }
     }
     /// Handles shown in summaries.
     pub fn report_handles(&self) -> &[usize] {
         match self {
-            Study::Trajectory { report_handles, .. } | Study::FirstContact { report_handles } => report_handles,
+            Study::Trajectory { report_handles, .. }
+            | Study::FirstContact { report_handles }
+            | Study::Turnaround { report_handles, .. } => report_handles,
+            Study::MinPitch { .. } | Study::MaxHeadSpeed { .. } => &[],
         }
     }
 }
@@ -120,6 +147,8 @@ pub struct Scene {
     pub outputs: OutputConfig,
     /// Engine settings, checked.
     pub engine: EngineSettings,
+    /// The designed S-curve, for a `Turnaround` path.
+    pub scurve: Option<SCurve>,
 }
 
 impl Scene {
@@ -193,7 +222,11 @@ impl Checker<'_> {
 
     fn scene(&self, c: SceneConfig) -> Result<Scene, SceneError> {
         let dragon = self.dragon(&c.dragon)?;
-        let path = self.path(&c.path)?;
+        let scurve = self.scurve(&c.path)?;
+        let path: Box<dyn Path> = match &scurve {
+            Some(sc) => Box::new(sc.path().map_err(|e| self.err("path", e))?),
+            None => self.path(&c.path)?,
+        };
         let speed = self.num("head.speed", c.head.speed, c.head.speed > 0.0, "must be > 0 m/s")?;
         let head_q0 = self.head_start(&c.path, path.as_ref(), c.head.start)?;
         let t = &c.time;
@@ -260,6 +293,91 @@ impl Checker<'_> {
             StudyConfig::FirstContact { report_handles } => Study::FirstContact {
                 report_handles: handles(report_handles, "study.report_handles")?,
             },
+            StudyConfig::MinPitch {
+                circle_radius,
+                scan,
+                scan_step,
+                tolerance,
+            } => {
+                let PathConfig::Spiral { .. } = c.path else {
+                    return Err(self.err("study", "MinPitch searches the pitch of a Spiral path"));
+                };
+                let r = self.num("study.circle_radius", *circle_radius, *circle_radius > 0.0, "must be > 0 m")?;
+                let lo = self.num("study.scan", scan.0, scan.0 > 0.0, "the scan must start above 0 m")?;
+                let hi = self.num("study.scan", scan.1, scan.1 > lo, "the scan must end above its start")?;
+                let step = self.num("study.scan_step", *scan_step, *scan_step > 0.0, "must be > 0 m")?;
+                if (hi - lo) / step > 10_000.0 {
+                    return Err(self.err("study.scan_step", "more than 10,000 scan points; take a larger step"));
+                }
+                let tol = self.num("study.tolerance", *tolerance, *tolerance > 0.0, "must be > 0 m")?;
+                let start_theta = match c.head.start {
+                    HeadStart::Turn(n) => 2.0 * std::f64::consts::PI * n,
+                    HeadStart::Theta(th) => th,
+                    _ => return Err(self.err("head.start", "MinPitch needs the start as Turn(n) or Theta(θ)")),
+                };
+                Study::MinPitch {
+                    options: MinPitchOptions {
+                        circle_radius: r,
+                        start_theta,
+                        scan: (lo, hi),
+                        scan_step: step,
+                        pitch_tol: tol,
+                        ..MinPitchOptions::default()
+                    },
+                }
+            }
+            StudyConfig::Turnaround {
+                report_times,
+                report_handles,
+                ratios,
+                entry_radii,
+            } => {
+                let Some(sc) = &scurve else {
+                    return Err(self.err("study", "the Turnaround study needs a Turnaround path"));
+                };
+                for &rt in report_times {
+                    self.num(
+                        "study.report_times",
+                        rt,
+                        rt >= start && rt <= end,
+                        &format!("report times must lie in time.start..=time.end = {start}..={end}"),
+                    )?;
+                }
+                for &k in ratios {
+                    self.num("study.ratios", k, k > 0.0, "radius ratios must be > 0")?;
+                }
+                for &r in entry_radii {
+                    self.num("study.entry_radii", r, r > 0.0, "entry radii must be > 0 m")?;
+                }
+                let shortening = (!ratios.is_empty()).then(|| ShorteningOptions {
+                    pitch: sc.spec.pitch,
+                    circle_radius: sc.spec.circle_radius,
+                    ratios: ratios.clone(),
+                    entry_radii: if entry_radii.is_empty() {
+                        vec![sc.spec.circle_radius]
+                    } else {
+                        entry_radii.clone()
+                    },
+                    ..ShorteningOptions::default()
+                });
+                Study::Turnaround {
+                    report_times: report_times.clone(),
+                    report_handles: handles(report_handles, "study.report_handles")?,
+                    shortening,
+                }
+            }
+            StudyConfig::MaxHeadSpeed { speed_limit } => {
+                if scurve.is_none() {
+                    return Err(self.err("study", "the MaxHeadSpeed study needs a Turnaround path"));
+                }
+                let limit = self.num("study.speed_limit", *speed_limit, *speed_limit > 0.0, "must be > 0 m/s")?;
+                Study::MaxHeadSpeed {
+                    options: SpeedLimitOptions {
+                        speed_limit: limit,
+                        ..SpeedLimitOptions::default()
+                    },
+                }
+            }
         };
         if let Some(x) = &c.outputs.xlsx {
             if x.is_empty() || x.contains(['/', '\\']) || x.starts_with('.') {
@@ -288,7 +406,34 @@ impl Checker<'_> {
             study,
             outputs: c.outputs.clone(),
             engine: self.engine(&c.engine)?,
+            scurve,
         })
+    }
+
+    /// The S-curve of a `Turnaround` path (checked), or `None`.
+    fn scurve(&self, p: &PathConfig) -> Result<Option<SCurve>, SceneError> {
+        let PathConfig::Turnaround {
+            pitch,
+            circle_radius,
+            ratio,
+            entry_radius,
+        } = p
+        else {
+            return Ok(None);
+        };
+        self.num("path.pitch", *pitch, *pitch > 0.0, "the pitch must be > 0 m")?;
+        self.num("path.circle_radius", *circle_radius, *circle_radius > 0.0, "must be > 0 m")?;
+        self.num("path.ratio", *ratio, *ratio > 0.0, "the radius ratio must be > 0")?;
+        if let Some(r) = entry_radius {
+            self.num("path.entry_radius", *r, *r > 0.0, "must be > 0 m")?;
+        }
+        let spec = TurnaroundSpec {
+            pitch: *pitch,
+            circle_radius: *circle_radius,
+            ratio: *ratio,
+            entry_radius: *entry_radius,
+        };
+        SCurve::design(spec).map(Some).map_err(|e| self.err("path", e))
     }
 
     fn engine(&self, e: &EngineConfig) -> Result<EngineSettings, SceneError> {
@@ -402,6 +547,7 @@ impl Checker<'_> {
                 self.num("path.rotation", *rotation, true, "")?;
                 Ok(Box::new(Spiral::new(*pitch, *direction, *rotation, *mirrored)))
             }
+            PathConfig::Turnaround { .. } => Err(self.err("path", "a Turnaround path is built from its S-curve")),
         }
     }
 
@@ -414,6 +560,7 @@ impl Checker<'_> {
                 rotation,
                 mirrored,
             } => Some(Spiral::new(*pitch, *direction, *rotation, *mirrored)),
+            PathConfig::Turnaround { .. } => None,
         };
         let theta = |th: f64| -> Result<f64, SceneError> {
             let sp = spiral
