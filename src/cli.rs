@@ -4,8 +4,8 @@
 use crate::analytic::{AnalyticModel, HeadMotion};
 use crate::compare::{compare_states, comparison_csv};
 use crate::output::{
-    dragon_picture, human_summary, report_animation, report_files, report_pictures, summary_json, write_report,
-    animation_html, error_plot, write_file_atomic, Animation, AnimationModel, DragonPicture, ImageFormat,
+    animation_html, dragon_picture, error_plot, human_summary, report_animation, report_files, report_pictures,
+    summary_json, write_file_atomic, write_report, Animation, AnimationModel, DragonPicture, ImageFormat,
     DEFAULT_PICTURE_SIZE,
 };
 use crate::run::{run_analytic, run_engine};

@@ -64,8 +64,12 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
                     })
                     .collect();
                 report.figures.push(("shortening".into(), json!(rows)));
-                report.figures.push(("length_spread_over_ratio".into(), json!(study.length_spread_over_ratio)));
-                report.figures.push(("shortening_conclusion".into(), json!(study.conclusion)));
+                report
+                    .figures
+                    .push(("length_spread_over_ratio".into(), json!(study.length_spread_over_ratio)));
+                report
+                    .figures
+                    .push(("shortening_conclusion".into(), json!(study.conclusion)));
                 let mut md = study.markdown();
                 md.push_str(&format!("\n{}\n", study.conclusion));
                 report.extra_files.push(("shortening.md".into(), md.into_bytes()));
@@ -85,7 +89,10 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
                     "head_radius": r.critical.head_radius,
                 }),
             ));
-            report.figures.push(("scan_range".into(), json!([options.scan.0, options.scan.1, options.scan_step])));
+            report.figures.push((
+                "scan_range".into(),
+                json!([options.scan.0, options.scan.1, options.scan_step]),
+            ));
             let mut csv = String::from("pitch,min_gap,time,board_a,board_b,head_radius,feasible\n");
             for c in &r.scan {
                 csv.push_str(&format!(
@@ -112,9 +119,13 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
             report.figures.push(("max_head_speed".into(), json!(r.max_head_speed)));
             report.figures.push(("peak_time".into(), json!(r.peak_time)));
             report.figures.push(("peak_handle".into(), json!(r.peak_handle)));
-            report.figures.push(("peak_handles".into(), json!([r.peak_handles.0, r.peak_handles.1])));
+            report
+                .figures
+                .push(("peak_handles".into(), json!([r.peak_handles.0, r.peak_handles.1])));
             report.figures.push(("peak_speed_ratio".into(), json!(r.peak_ratio)));
-            report.figures.push(("peak_time_at_unit_speed".into(), json!(r.peak_time_unit_speed)));
+            report
+                .figures
+                .push(("peak_time_at_unit_speed".into(), json!(r.peak_time_unit_speed)));
             report.figures.push((
                 "grid_peak".into(),
                 json!({"ratio": r.grid_peak.0, "time": r.grid_peak.1, "handle": r.grid_peak.2}),

@@ -209,7 +209,14 @@ fn render_draws_a_picture_at_a_time() {
     let scene = write_scene(dir.path(), "tiny.ron", TINY);
     let png = dir.path().join("dragon.png");
     cargo_bin_cmd!("benchdragon")
-        .args(["render", scene.to_str().unwrap(), "--at", "5", "-o", png.to_str().unwrap()])
+        .args([
+            "render",
+            scene.to_str().unwrap(),
+            "--at",
+            "5",
+            "-o",
+            png.to_str().unwrap(),
+        ])
         .assert()
         .success();
     let bytes = std::fs::read(&png).unwrap();
@@ -242,13 +249,25 @@ fn animate_writes_one_self_contained_page() {
     let scene = write_scene(dir.path(), "tiny.ron", TINY);
     let html = dir.path().join("dragon.html");
     cargo_bin_cmd!("benchdragon")
-        .args(["animate", scene.to_str().unwrap(), "-o", html.to_str().unwrap(), "--engine"])
+        .args([
+            "animate",
+            scene.to_str().unwrap(),
+            "-o",
+            html.to_str().unwrap(),
+            "--engine",
+        ])
         .assert()
         .success();
     let page = std::fs::read_to_string(&html).unwrap();
     assert!(page.contains("<canvas"));
-    assert!(!page.contains("src=\"http") && !page.contains("href=\"http"), "no external resources");
-    assert!(page.contains("\"engine\"") && page.contains("\"analytic\""), "both models drawn");
+    assert!(
+        !page.contains("src=\"http") && !page.contains("href=\"http"),
+        "no external resources"
+    );
+    assert!(
+        page.contains("\"engine\"") && page.contains("\"analytic\""),
+        "both models drawn"
+    );
 }
 
 #[test]
@@ -257,10 +276,24 @@ fn run_writes_pictures_and_the_animation_when_asked() {
     let scene = write_scene(dir.path(), "tiny.ron", TINY);
     let out = dir.path().join("out");
     cargo_bin_cmd!("benchdragon")
-        .args(["run", scene.to_str().unwrap(), "--out", out.to_str().unwrap(), "--pictures", "svg", "--animate"])
+        .args([
+            "run",
+            scene.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--pictures",
+            "svg",
+            "--animate",
+        ])
         .assert()
         .success();
-    for f in ["dragon_start.svg", "dragon_end.svg", "trajectories.svg", "speeds.svg", "animation.html"] {
+    for f in [
+        "dragon_start.svg",
+        "dragon_end.svg",
+        "trajectories.svg",
+        "speeds.svg",
+        "animation.html",
+    ] {
         assert!(out.join("tiny").join(f).exists(), "{f} missing");
     }
 }
@@ -271,7 +304,13 @@ fn compare_writes_errors_and_a_plot() {
     let scene = write_scene(dir.path(), "tiny.ron", TINY);
     let out = dir.path().join("out");
     let stdout = cargo_bin_cmd!("benchdragon")
-        .args(["compare", scene.to_str().unwrap(), "--out", out.to_str().unwrap(), "--json"])
+        .args([
+            "compare",
+            scene.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--json",
+        ])
         .assert()
         .success()
         .get_output()

@@ -34,18 +34,32 @@ fn check_pitch(pitch: f64) {
         t_end: t_centre - 5.0,
         ..ContactOptions::default()
     };
-    let c = first_contact(&model, opts).unwrap().expect("a contact before the centre");
+    let c = first_contact(&model, opts)
+        .unwrap()
+        .expect("a contact before the centre");
     let at = model.state(c.time).unwrap();
     let g = sat_gap(&at.board(&dragon, c.boards.0), &at.board(&dragon, c.boards.1));
-    assert!(g.abs() < 1e-9, "pitch {pitch}: pair {:?} has gap {g} at the reported {}", c.boards, c.time);
+    assert!(
+        g.abs() < 1e-9,
+        "pitch {pitch}: pair {:?} has gap {g} at the reported {}",
+        c.boards,
+        c.time
+    );
     let after = model.state(c.time + 1e-6).unwrap();
-    assert!(brute_min_gap(&after, &dragon).0 < 0.0, "pitch {pitch}: nothing overlaps just after the contact");
+    assert!(
+        brute_min_gap(&after, &dragon).0 < 0.0,
+        "pitch {pitch}: nothing overlaps just after the contact"
+    );
     // Brute force over the 40 s before the contact, every 0.02 s.
     let mut t = (c.time - 40.0).max(0.0);
     while t < c.time - 1e-6 {
         let st = model.state(t).unwrap();
         let (gap, pair) = brute_min_gap(&st, &dragon);
-        assert!(gap > 0.0, "pitch {pitch}: boards {pair:?} overlap at t = {t}, before the reported {}", c.time);
+        assert!(
+            gap > 0.0,
+            "pitch {pitch}: boards {pair:?} overlap at t = {t}, before the reported {}",
+            c.time
+        );
         t += 0.02;
     }
 }

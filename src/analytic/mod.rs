@@ -7,5 +7,5 @@ mod model;
 
 pub use self::collision::{first_contact, min_separation, Contact, ContactOptions, PairGap};
 // Head motion is shared with the engine model; re-exported here for convenience.
-pub use crate::motion::{HeadError, HeadIntegrator, HeadMotion};
 pub use self::model::{AnalyticModel, ModelError};
+pub use crate::motion::{HeadError, HeadIntegrator, HeadMotion};

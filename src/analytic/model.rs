@@ -1,9 +1,9 @@
 //! `AnalyticModel`: the chain at any instant, and trajectories over a grid
 //! of instants (solved in parallel chunks, each warm-started in time).
 
-use crate::motion::{HeadError, HeadMotion};
 use crate::chain::{handle_speeds, solve_chain, ChainError, ChainState};
 use crate::dragon::DragonSpec;
+use crate::motion::{HeadError, HeadMotion};
 use crate::numeric::Tolerance;
 use crate::path::Path;
 use crate::units::Second;

@@ -152,9 +152,9 @@ impl ContactWatch {
 #[cfg(test)]
 mod test {
     use super::pair_distance;
-    use crate::motion::{HeadIntegrator, HeadMotion};
     use crate::dragon::DragonSpec;
     use crate::engine::{EngineModel, EngineSettings};
+    use crate::motion::{HeadIntegrator, HeadMotion};
     use crate::path::Spiral;
     use rapier2d_f64::parry::query::distance;
 

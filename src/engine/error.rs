@@ -1,8 +1,8 @@
 //! `EngineError`: why the engine model stopped. Every variant names the
 //! simulated time, the board (0-based) and the figure that failed.
 
-use crate::motion::HeadError;
 use crate::chain::ChainError;
+use crate::motion::HeadError;
 use crate::units::{Meter, Second};
 
 /// Why the engine model could not be built or advanced.

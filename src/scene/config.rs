@@ -2,9 +2,9 @@
 //!
 //! Every number is SI: metres, seconds, metres per second, radians.
 
+use crate::dragon::BoardSpec;
 use crate::motion::HeadIntegrator;
 use crate::output::ImageFormat;
-use crate::dragon::BoardSpec;
 use crate::path::SpiralDirection;
 use serde::{Deserialize, Serialize};
 

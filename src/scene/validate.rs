@@ -6,12 +6,12 @@ use super::config::{
     DragonConfig, EngineConfig, EnginePreset, HeadStart, OutputConfig, PathConfig, SceneConfig, StudyConfig,
 };
 use super::locate_field;
-use crate::motion::HeadIntegrator;
 use crate::dragon::{BoardSpec, DragonSpec};
 use crate::engine::EngineSettings;
+use crate::motion::HeadIntegrator;
+use crate::path::{Path, Spiral};
 use crate::studies::{MinPitchOptions, ShorteningOptions, SpeedLimitOptions};
 use crate::turnaround::{SCurve, TurnaroundSpec};
-use crate::path::{Path, Spiral};
 use crate::units::{MeterPerSecond, Second};
 use std::fmt;
 use std::path::Path as FsPath;
@@ -302,7 +302,12 @@ impl Checker<'_> {
                 let PathConfig::Spiral { .. } = c.path else {
                     return Err(self.err("study", "MinPitch searches the pitch of a Spiral path"));
                 };
-                let r = self.num("study.circle_radius", *circle_radius, *circle_radius > 0.0, "must be > 0 m")?;
+                let r = self.num(
+                    "study.circle_radius",
+                    *circle_radius,
+                    *circle_radius > 0.0,
+                    "must be > 0 m",
+                )?;
                 let lo = self.num("study.scan", scan.0, scan.0 > 0.0, "the scan must start above 0 m")?;
                 let hi = self.num("study.scan", scan.1, scan.1 > lo, "the scan must end above its start")?;
                 let step = self.num("study.scan_step", *scan_step, *scan_step > 0.0, "must be > 0 m")?;
@@ -422,7 +427,12 @@ impl Checker<'_> {
             return Ok(None);
         };
         self.num("path.pitch", *pitch, *pitch > 0.0, "the pitch must be > 0 m")?;
-        self.num("path.circle_radius", *circle_radius, *circle_radius > 0.0, "must be > 0 m")?;
+        self.num(
+            "path.circle_radius",
+            *circle_radius,
+            *circle_radius > 0.0,
+            "must be > 0 m",
+        )?;
         self.num("path.ratio", *ratio, *ratio > 0.0, "the radius ratio must be > 0")?;
         if let Some(r) = entry_radius {
             self.num("path.entry_radius", *r, *r > 0.0, "must be > 0 m")?;
