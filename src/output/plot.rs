@@ -240,6 +240,7 @@ pub(crate) mod test_support {
             rows: Vec::new(),
             contact: None,
             figures: Vec::new(),
+            extra_files: Vec::new(),
             outputs: OutputConfig::default(),
         }
     }
