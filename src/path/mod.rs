@@ -10,10 +10,14 @@
 //! length (m), κ curvature (1/m).
 
 mod composite;
+mod formations;
 mod segment;
 mod spiral;
 
 pub use self::composite::{CompositeError, CompositePath, JointTolerance, PathPiece};
+pub use self::formations::{
+    circle, double_spiral, figure_eight, serpentine, spline, start_for, Bend, FormationError, SplineOptions,
+};
 pub use self::segment::{Arc, Line};
 pub use self::spiral::{Spiral, SpiralDirection};
 
@@ -78,8 +82,11 @@ pub trait Path: Send + Sync + std::fmt::Debug {
         self.sample(self.q_of_s(s)).curvature()
     }
     /// Native parameter of the path point nearest to `p`, searched by Newton's
-    /// method on the squared distance from the hint `q_hint`. Returns `None`
-    /// when the search leaves the domain or does not converge in 50 steps.
+    /// method on the squared distance from the hint `q_hint`. Converged when
+    /// a step moves the point by at most 1e-13·(1 + |P|) m (measured along
+    /// the path, so that composite paths, whose pieces round off in their
+    /// own parameters, converge too). Returns `None` when the search does
+    /// not converge in 50 steps.
     fn nearest_q(&self, p: Point2<f64>, q_hint: f64) -> Option<f64> {
         let (lo, hi) = self.q_range();
         let mut q = q_hint.clamp(lo, hi);
@@ -87,10 +94,14 @@ pub trait Path: Send + Sync + std::fmt::Debug {
             let smp = self.sample(q);
             let r = smp.point - p;
             let g = r.dot(&smp.dp);
-            let h = smp.dp.norm_squared() + r.dot(&smp.ddp);
-            let step = if h > 0.0 { g / h } else { g / smp.dp.norm_squared() };
+            let speed2 = smp.dp.norm_squared();
+            let h = speed2 + r.dot(&smp.ddp);
+            let step = if h > 0.0 { g / h } else { g / speed2 };
             let next = (q - step).clamp(lo, hi);
-            if (next - q).abs() <= 1e-15 * (1.0 + q.abs()) {
+            if !next.is_finite() {
+                return None;
+            }
+            if (next - q).abs() * speed2.sqrt() <= 1e-13 * (1.0 + smp.point.coords.norm()) {
                 return Some(next);
             }
             q = next;
