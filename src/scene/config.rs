@@ -161,6 +161,67 @@ pub enum PathConfig {
         #[serde(default)]
         entry_radius: Option<f64>,
     },
+    /// A circle of `radius` (m), walked counter-clockwise `laps` times.
+    Circle {
+        /// Radius (m).
+        radius: f64,
+        /// Laps (default: `2`).
+        #[serde(default = "default_laps")]
+        laps: u32,
+    },
+    /// Two tangent circles of `radius` (m) walked as an 8, `laps` times.
+    FigureEight {
+        /// Radius of each circle (m).
+        radius: f64,
+        /// Laps (default: `2`).
+        #[serde(default = "default_laps")]
+        laps: u32,
+    },
+    /// A snake of `arcs` alternating half circles of `radius` (m) after a
+    /// straight lead-in of `lead_in` (m).
+    Serpentine {
+        /// Radius of each half circle (m).
+        radius: f64,
+        /// Number of half circles.
+        arcs: u32,
+        /// Straight lead-in (m) (default: `0.0`).
+        #[serde(default)]
+        lead_in: f64,
+    },
+    /// Coil in, S-turn, coil out: question 4's path with any pitch, circle
+    /// and ratio (the entry on the circle).
+    DoubleSpiral {
+        /// Pitch of both spirals (m).
+        pitch: f64,
+        /// Radius of the turnaround circle (m) (default: `4.5`).
+        #[serde(default = "default_circle_radius")]
+        circle_radius: f64,
+        /// Ratio of the arcs' radii (default: `2.0`).
+        #[serde(default = "default_ratio")]
+        ratio: f64,
+    },
+    /// A smooth curve (biarcs with Bessel tangents: circular arcs, exact
+    /// arc length and curvature) through the points (x, y) (m).
+    Spline {
+        /// The points, in order of travel.
+        points: Vec<(f64, f64)>,
+        /// Return to the first point and go round again (default: `false`).
+        #[serde(default)]
+        closed: bool,
+        /// Laps of a closed curve (default: `1`).
+        #[serde(default = "default_one")]
+        laps: u32,
+        /// Straight lead-in before the first point (m) (default: `0.0`).
+        #[serde(default)]
+        lead_in: f64,
+    },
+}
+
+fn default_laps() -> u32 {
+    2
+}
+fn default_one() -> u32 {
+    1
 }
 
 fn default_circle_radius() -> f64 {
@@ -185,6 +246,8 @@ pub enum HeadStart {
     ArcLength(f64),
     /// At the path point (x, y) (m); must lie on the path within 1e-6 m.
     Point(f64, f64),
+    /// As early on the path as lets the whole dragon fit behind the head.
+    Fit,
 }
 
 /// The head's motion.

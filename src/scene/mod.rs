@@ -2,6 +2,7 @@
 //! the file (`locate`), and the checked, runnable [`Scene`] (`validate`).
 
 mod config;
+mod limits;
 mod locate;
 mod overrides;
 mod validate;
@@ -9,6 +10,9 @@ mod validate;
 pub use self::config::{
     DragonConfig, EngineConfig, EnginePreset, HeadConfig, HeadStart, Labels, OutputConfig, PathConfig, SceneConfig,
     StudyConfig, TimeConfig,
+};
+pub use self::limits::{
+    MAX_ENGINE_STEPS, MAX_PATH_SCALE, MAX_RK4_STEPS, MAX_SCURVE_SIZE, MIN_ENTRY_RADIUS, XLSX_MAX_COLUMNS,
 };
 pub use self::locate::locate_field;
 pub use self::overrides::{apply_overrides, parse_set, Override};

@@ -5,19 +5,21 @@
 use super::config::{
     DragonConfig, EngineConfig, EnginePreset, HeadStart, OutputConfig, PathConfig, SceneConfig, StudyConfig,
 };
+use super::limits::{self, Problem};
 use super::locate_field;
 use crate::dragon::{BoardSpec, DragonSpec};
 use crate::engine::EngineSettings;
 use crate::motion::HeadIntegrator;
-use crate::path::{Path, Spiral};
+use crate::path::{self as formations, Path, Spiral};
 use crate::studies::{MinPitchOptions, ShorteningOptions, SpeedLimitOptions};
 use crate::turnaround::{SCurve, TurnaroundSpec};
 use crate::units::{MeterPerSecond, Second};
 use std::fmt;
 use std::path::Path as FsPath;
 
-/// Largest number of samples × handles a scene may ask for.
-pub const MAX_TABLE_CELLS: usize = 50_000_000;
+/// Largest number of samples × handles a scene may ask for (each cell
+/// holds about 50 bytes of state and 50 bytes of CSV).
+pub const MAX_TABLE_CELLS: usize = 10_000_000;
 /// Largest number of boards.
 pub const MAX_BOARDS: usize = 100_000;
 
@@ -209,6 +211,11 @@ impl Checker<'_> {
         invalid(self.file, self.source, field, message)
     }
 
+    /// A broken [`limits`] check as an error at its field.
+    fn limit(&self, check: Result<(), Problem>) -> Result<(), SceneError> {
+        check.map_err(|(field, message)| self.err(field, message))
+    }
+
     /// `value` must be finite and satisfy `ok`, else `what` is the complaint.
     fn num(&self, field: &str, value: f64, ok: bool, what: &str) -> Result<f64, SceneError> {
         if !value.is_finite() {
@@ -228,7 +235,7 @@ impl Checker<'_> {
             None => self.path(&c.path)?,
         };
         let speed = self.num("head.speed", c.head.speed, c.head.speed > 0.0, "must be > 0 m/s")?;
-        let head_q0 = self.head_start(&c.path, path.as_ref(), c.head.start)?;
+        let head_q0 = self.head_start(&c.path, path.as_ref(), &dragon, c.head.start)?;
         let t = &c.time;
         let start = self.num("time.start", t.start, true, "")?;
         let end = self.num("time.end", t.end, t.end >= t.start, "must not be before time.start")?;
@@ -249,14 +256,9 @@ impl Checker<'_> {
         }
         if let HeadIntegrator::Rk4 { step: h } = c.head.integrator {
             self.num("head.integrator", h, h > 0.0, "the RK4 step must be > 0 s")?;
-            let n = (end.abs().max(start.abs())) / h;
-            if n > 1e8 {
-                return Err(self.err(
-                    "head.integrator",
-                    format!("the RK4 step {h} s needs {n:.3e} steps; at most 1e8"),
-                ));
-            }
+            self.limit(limits::rk4_steps(h, start, end))?;
         }
+        self.limit(limits::precision(path.as_ref(), &dragon, head_q0, speed, start, end))?;
         let handles = |given: &Option<Vec<usize>>, field: &str| -> Result<Vec<usize>, SceneError> {
             let n = dragon.handle_count();
             let list = given.clone().unwrap_or_else(|| {
@@ -391,6 +393,7 @@ impl Checker<'_> {
                     format!("must be a plain file stem such as \"result1\", got {x:?}"),
                 ));
             }
+            self.limit(limits::xlsx_columns(times.len()))?;
         }
         let stem = FsPath::new(self.file)
             .file_stem()
@@ -437,6 +440,7 @@ impl Checker<'_> {
         if let Some(r) = entry_radius {
             self.num("path.entry_radius", *r, *r > 0.0, "must be > 0 m")?;
         }
+        self.limit(limits::scurve(*pitch, *circle_radius, *entry_radius))?;
         let spec = TurnaroundSpec {
             pitch: *pitch,
             circle_radius: *circle_radius,
@@ -558,10 +562,70 @@ impl Checker<'_> {
                 Ok(Box::new(Spiral::new(*pitch, *direction, *rotation, *mirrored)))
             }
             PathConfig::Turnaround { .. } => Err(self.err("path", "a Turnaround path is built from its S-curve")),
+            PathConfig::Circle { radius, laps } => {
+                self.count("path.laps", *laps, 1000)?;
+                Ok(Box::new(
+                    formations::circle(*radius, *laps).map_err(|e| self.err("path", e))?,
+                ))
+            }
+            PathConfig::FigureEight { radius, laps } => {
+                self.count("path.laps", *laps, 1000)?;
+                Ok(Box::new(
+                    formations::figure_eight(*radius, *laps).map_err(|e| self.err("path", e))?,
+                ))
+            }
+            PathConfig::Serpentine { radius, arcs, lead_in } => {
+                self.count("path.arcs", *arcs, 10_000)?;
+                Ok(Box::new(
+                    formations::serpentine(*radius, *arcs, *lead_in).map_err(|e| self.err("path", e))?,
+                ))
+            }
+            PathConfig::DoubleSpiral {
+                pitch,
+                circle_radius,
+                ratio,
+            } => Ok(Box::new(
+                formations::double_spiral(*pitch, *circle_radius, *ratio).map_err(|e| self.err("path", e))?,
+            )),
+            PathConfig::Spline {
+                points,
+                closed,
+                laps,
+                lead_in,
+            } => {
+                if points.len() > 10_000 {
+                    return Err(self.err("path.points", "at most 10,000 points"));
+                }
+                self.count("path.laps", *laps, 1000)?;
+                let pts: Vec<nalgebra::Point2<f64>> =
+                    points.iter().map(|&(x, y)| nalgebra::Point2::new(x, y)).collect();
+                let opts = formations::SplineOptions {
+                    closed: *closed,
+                    laps: *laps,
+                    lead_in: *lead_in,
+                };
+                Ok(Box::new(
+                    formations::spline(&pts, opts).map_err(|e| self.err("path", e))?,
+                ))
+            }
         }
     }
 
-    fn head_start(&self, cfg: &PathConfig, path: &dyn Path, start: HeadStart) -> Result<f64, SceneError> {
+    /// A whole number of at most `max`.
+    fn count(&self, field: &str, n: u32, max: u32) -> Result<(), SceneError> {
+        if n > max {
+            return Err(self.err(field, format!("at most {max}, got {n}")));
+        }
+        Ok(())
+    }
+
+    fn head_start(
+        &self,
+        cfg: &PathConfig,
+        path: &dyn Path,
+        dragon: &DragonSpec,
+        start: HeadStart,
+    ) -> Result<f64, SceneError> {
         let field = "head.start";
         let spiral = match cfg {
             PathConfig::Spiral {
@@ -570,7 +634,7 @@ impl Checker<'_> {
                 rotation,
                 mirrored,
             } => Some(Spiral::new(*pitch, *direction, *rotation, *mirrored)),
-            PathConfig::Turnaround { .. } => None,
+            _ => None,
         };
         let theta = |th: f64| -> Result<f64, SceneError> {
             let sp = spiral
@@ -593,6 +657,10 @@ impl Checker<'_> {
                     s >= lo && s <= hi,
                     &format!("the arc length must lie on the path, {lo}..={hi} m"),
                 )?;
+                Ok(path.q_of_s(s))
+            }
+            HeadStart::Fit => {
+                let s = formations::start_for(path, dragon.spacings()).map_err(|e| self.err(field, e))?;
                 Ok(path.q_of_s(s))
             }
             HeadStart::Point(x, y) => {

@@ -1,0 +1,161 @@
+//! Limits a scene must keep so that the models and writers can honour it:
+//! numbers in a range where double precision still places a handle to
+//! 1e-9 m, S-curves that exist, workbooks that fit in a worksheet, and runs
+//! whose cost is bounded. Each check returns the offending field and a
+//! message in the user's terms; `validate` adds the file and the line.
+
+use crate::dragon::DragonSpec;
+use crate::path::Path;
+use crate::units::{Meter, MeterPerSecond, Second};
+
+/// A broken limit: the scene field to blame and what is wrong.
+pub(crate) type Problem = (&'static str, String);
+
+/// Columns of an xlsx worksheet; the first holds the row labels.
+pub const XLSX_MAX_COLUMNS: usize = 16_384;
+
+/// Largest `|q|·|dP/dq| + |P|` (m) per metre of board spacing: above it the
+/// rounding of a handle's path parameter and position (2.2e-16 relative)
+/// moves the handle by more than 1e-10 m per metre of spacing, and chords
+/// can no longer be held to 1e-9 m.
+pub const MAX_PATH_SCALE: f64 = 4.5e5;
+
+/// Largest ratio of the S-curve's radii sum to the turnaround circle's
+/// radius: beyond it the spiral crosses the circle almost radially and the
+/// arcs tangent to it grow without bound (and, at the limit, do not exist).
+pub const MAX_SCURVE_SIZE: f64 = 1_000.0;
+
+/// Smallest distance (m) of the S-curve's start from the centre.
+pub const MIN_ENTRY_RADIUS: Meter = 1e-6;
+
+/// Largest number of RK4 steps of the head's grid.
+pub const MAX_RK4_STEPS: f64 = 1e7;
+
+/// Largest number of engine steps one run may take.
+pub const MAX_ENGINE_STEPS: f64 = 1e8;
+
+/// `x ≤ limit`, false for NaN (so a NaN breaks every limit).
+fn at_most(x: f64, limit: f64) -> bool {
+    x <= limit
+}
+
+/// A trajectory workbook has a column per sample.
+pub(crate) fn xlsx_columns(samples: usize) -> Result<(), Problem> {
+    if samples + 1 > XLSX_MAX_COLUMNS {
+        return Err((
+            "outputs.xlsx",
+            format!(
+                "{samples} samples need {} worksheet columns, but a worksheet has {XLSX_MAX_COLUMNS}; \
+                 use a larger time.step or a shorter span, or drop the workbook and keep trajectory.csv",
+                samples + 1
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The S-curve of a turnaround path exists and is of the circle's size.
+///
+/// At the entry point (radius r, polar angle θ = 2π·r/p on the coil-in
+/// spiral) the spiral makes the angle ψ = atan θ with the radius, and the
+/// two arcs' radii sum to r/sin ψ = r·√(1+θ²)/θ.
+pub(crate) fn scurve(pitch: Meter, circle_radius: Meter, entry_radius: Option<Meter>) -> Result<(), Problem> {
+    let r = entry_radius.unwrap_or(circle_radius);
+    if !(r > 0.0 && r <= circle_radius && pitch > 0.0) {
+        // `SCurve::design` explains these.
+        return Ok(());
+    }
+    if r < MIN_ENTRY_RADIUS {
+        return Err((
+            if entry_radius.is_some() {
+                "path.entry_radius"
+            } else {
+                "path.circle_radius"
+            },
+            format!(
+                "the S-curve would start {r} m from the centre; it must start at least {MIN_ENTRY_RADIUS} m \
+                 (1 µm) out, or its arcs vanish below double precision"
+            ),
+        ));
+    }
+    let theta = r * 2.0 * std::f64::consts::PI / pitch;
+    let radii_sum = r * (1.0 + theta * theta).sqrt() / theta;
+    if !at_most(radii_sum, MAX_SCURVE_SIZE * circle_radius) {
+        return Err((
+            "path.pitch",
+            format!(
+                "a pitch of {pitch} m is too large for a turnaround circle of radius {circle_radius} m: the spiral \
+                 enters it only θ = {theta:.3e} rad from its centre, almost radially, and the S-curve's arcs \
+                 would need radii summing to {radii_sum:.3e} m (at most {MAX_SCURVE_SIZE} × the circle's radius)"
+            ),
+        ));
+    }
+    if !at_most(theta * r, MAX_PATH_SCALE * circle_radius.max(1.0)) {
+        return Err((
+            "path.pitch",
+            format!(
+                "a pitch of {pitch} m is too small for a turnaround circle of radius {circle_radius} m: the circle \
+                 spans θ = {theta:.3e} rad of the spiral, beyond what double precision resolves"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The head's RK4 grid is bounded.
+pub(crate) fn rk4_steps(step: Second, t_start: Second, t_end: Second) -> Result<(), Problem> {
+    let n = t_end.abs().max(t_start.abs()) / step;
+    if !at_most(n, MAX_RK4_STEPS) {
+        return Err((
+            "head.integrator",
+            format!("the RK4 step {step} s needs {n:.3e} steps to cover the time span; at most {MAX_RK4_STEPS:e}"),
+        ));
+    }
+    Ok(())
+}
+
+/// Handles stay where double precision places them to 1e-9 m: checked at
+/// the head's first and last positions and at an estimate of the tail's
+/// farthest (the dragon's total spacing behind the head; the arc is no
+/// shorter than the chords, so the tail is at least that far back).
+pub(crate) fn precision(
+    path: &dyn Path,
+    dragon: &DragonSpec,
+    head_q0: f64,
+    speed: MeterPerSecond,
+    t_start: Second,
+    t_end: Second,
+) -> Result<(), Problem> {
+    let (s_lo, s_hi) = path.s_range();
+    let s0 = path.s_of_q(head_q0);
+    let total: Meter = dragon.spacings().iter().sum();
+    let l_min = dragon.spacings().iter().copied().fold(f64::INFINITY, f64::min);
+    let limit = MAX_PATH_SCALE * l_min.max(1.0);
+    let heads = [s0 + speed * t_start, s0 + speed * t_end];
+    let mut probes = heads.to_vec();
+    probes.push(heads[0].min(heads[1]) - total);
+    for s in probes {
+        if !s.is_finite() {
+            return Err((
+                "path",
+                format!("the dragon reaches arc length {s} m on the path, beyond double precision"),
+            ));
+        }
+        let s = s.clamp(s_lo, s_hi);
+        let q = path.q_of_s(s);
+        let smp = path.sample(q);
+        let scale = q.abs() * smp.dp.norm() + smp.point.coords.norm();
+        if !at_most(scale, limit) {
+            return Err((
+                "path",
+                format!(
+                    "at arc length {s:.6e} m the path is {:.3e} m from its centre, where double precision cannot \
+                     place handles {l_min} m apart to 1e-9 m (path scale {scale:.3e} m, at most {limit:.3e} m): \
+                     the pitch, the start or the dragon's length is out of range",
+                    smp.point.coords.norm()
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
