@@ -10,7 +10,7 @@ use crate::output::{
 };
 use crate::run::{run_analytic, run_engine};
 use crate::scene::{load_scene, parse_set, Labels, Override};
-use crate::sweep::{sweep, sweep_csv};
+use crate::sweep::{sweep, sweep_csv, sweep_figure};
 use anyhow::Context;
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -327,11 +327,11 @@ pub fn run() -> anyhow::Result<()> {
             let stem = scene
                 .file_stem()
                 .map_or("scene".into(), |s| s.to_string_lossy().into_owned());
-            let dir = write_report(
-                &out,
-                &format!("{stem}-sweep"),
-                &[("sweep.csv".to_string(), csv.clone())],
-            )?;
+            let mut files = vec![("sweep.csv".to_string(), csv.clone())];
+            if points.len() > 1 {
+                files.push(("sweep.svg".to_string(), sweep_figure(&points).context("drawing sweep.svg")?));
+            }
+            let dir = write_report(&out, &format!("{stem}-sweep"), &files)?;
             eprintln!(
                 "{} grid points written to {}",
                 points.len(),

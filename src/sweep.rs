@@ -139,6 +139,30 @@ fn sampled_min_gap(report: &Report, st: &crate::chain::ChainState) -> Meter {
     best
 }
 
+/// The figure of a sweep over its first swept field: first contact time
+/// (contact studies), smallest separation and peak speed against the value.
+pub fn sweep_figure(points: &[SweepPoint]) -> Result<Vec<u8>, crate::output::PlotError> {
+    use crate::output::{sweep_plot, ImageFormat, SweepSeries};
+    let x = |p: &SweepPoint| p.values.first().map_or(f64::NAN, |v| v.1);
+    let label = points.first().and_then(|p| p.values.first()).map_or("value".to_string(), |v| v.0.clone());
+    let mut series = Vec::new();
+    if points.iter().any(|p| p.collision_time.is_some()) {
+        series.push(SweepSeries {
+            label: "first contact (s)".into(),
+            points: points.iter().map(|p| (x(p), p.collision_time.unwrap_or(f64::NAN))).collect(),
+        });
+    }
+    series.push(SweepSeries {
+        label: "smallest gap (m)".into(),
+        points: points.iter().map(|p| (x(p), p.min_separation)).collect(),
+    });
+    series.push(SweepSeries {
+        label: "peak handle speed (m/s)".into(),
+        points: points.iter().map(|p| (x(p), p.peak_speed)).collect(),
+    });
+    sweep_plot(&label, &series, ImageFormat::Svg, (900, 300 * series.len() as u32))
+}
+
 /// The sweep as CSV: one column per swept field, then the figures.
 pub fn sweep_csv(points: &[SweepPoint]) -> Result<Vec<u8>, csv::Error> {
     let mut w = csv::Writer::from_writer(Vec::new());
