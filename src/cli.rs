@@ -329,7 +329,10 @@ pub fn run() -> anyhow::Result<()> {
                 .map_or("scene".into(), |s| s.to_string_lossy().into_owned());
             let mut files = vec![("sweep.csv".to_string(), csv.clone())];
             if points.len() > 1 {
-                files.push(("sweep.svg".to_string(), sweep_figure(&points).context("drawing sweep.svg")?));
+                files.push((
+                    "sweep.svg".to_string(),
+                    sweep_figure(&points).context("drawing sweep.svg")?,
+                ));
             }
             let dir = write_report(&out, &format!("{stem}-sweep"), &files)?;
             eprintln!(

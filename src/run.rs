@@ -7,7 +7,7 @@ use crate::analytic::{first_contact, AnalyticModel, ContactOptions, HeadError, H
 use crate::chain::{ChainError, ChainState};
 use crate::engine::{EngineError, EngineModel};
 use crate::output::{ContactReport, Report, ReportRow};
-use crate::scene::{Scene, SceneError, Study};
+use crate::scene::{Scene, SceneError, Study, MAX_ENGINE_STEPS};
 use crate::studies::{max_head_speed, min_pitch, shortening_study, StudyError};
 use serde_json::json;
 
@@ -153,7 +153,60 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
             }
         }
     }
+    for st in report.states.iter().chain(report.contact.as_ref().map(|c| &c.state)) {
+        check_chain(scene, st)?;
+    }
     Ok(report)
+}
+
+/// Largest error of a chord against its board's handle spacing, per metre
+/// of the larger of 1 m, the spacing and the handle's distance from the
+/// origin.
+pub const CHORD_TOLERANCE: f64 = 1e-9;
+
+/// The backstop behind the scene checks: every handle of `st` is finite and
+/// every board's chord equals its handle spacing to [`CHORD_TOLERANCE`].
+/// A scene whose numbers defeat double precision fails here, in its terms,
+/// rather than writing a wrong table.
+pub fn check_chain(scene: &Scene, st: &ChainState) -> Result<(), SceneError> {
+    let bad = |what: String| {
+        scene.error(
+            "path",
+            format!(
+                "at t = {} s the chain cannot be placed to {CHORD_TOLERANCE} m: {what}; the scene's numbers \
+                 (pitch, start, board sizes) are beyond what double precision resolves",
+                st.t
+            ),
+        )
+    };
+    for (h, p) in st.position.iter().enumerate() {
+        if !(p.x.is_finite() && p.y.is_finite() && st.speed[h].is_finite()) {
+            return Err(bad(format!(
+                "handle {h} ({}) is at ({}, {}) with speed {}",
+                scene.dragon.handle_name_en(h),
+                p.x,
+                p.y,
+                st.speed[h]
+            )));
+        }
+    }
+    for (k, &l) in scene
+        .dragon
+        .spacings()
+        .iter()
+        .enumerate()
+        .take(st.len().saturating_sub(1))
+    {
+        let chord = (st.position[k + 1] - st.position[k]).norm();
+        let scale = 1f64.max(l).max(st.position[k].coords.norm());
+        if (chord - l).abs() > CHORD_TOLERANCE * scale {
+            return Err(bad(format!(
+                "the handles of board {} are {chord} m apart, not {l} m",
+                k + 1
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// Figures of an engine run beyond its states.
@@ -172,6 +225,18 @@ pub struct EngineFigures {
 /// state at it from a second run).
 pub fn run_engine(scene: &Scene) -> Result<(Report, EngineFigures), SceneError> {
     let (t_min, t_max) = (scene.times[0], scene.t_end);
+    // Each sample interval is a whole number of steps of at most 1/step_hz.
+    let steps = (t_max - t_min) * scene.engine.step_hz + scene.times.len() as f64;
+    if steps.is_nan() || steps > MAX_ENGINE_STEPS {
+        return Err(scene.error(
+            "engine.step_hz",
+            format!(
+                "{} Hz over the {} s of the time span is {steps:.3e} engine steps; at most {MAX_ENGINE_STEPS:e}",
+                scene.engine.step_hz,
+                t_max - t_min
+            ),
+        ));
+    }
     let head = || {
         HeadMotion::new(
             scene.path.as_ref(),

@@ -144,12 +144,18 @@ fn sampled_min_gap(report: &Report, st: &crate::chain::ChainState) -> Meter {
 pub fn sweep_figure(points: &[SweepPoint]) -> Result<Vec<u8>, crate::output::PlotError> {
     use crate::output::{sweep_plot, ImageFormat, SweepSeries};
     let x = |p: &SweepPoint| p.values.first().map_or(f64::NAN, |v| v.1);
-    let label = points.first().and_then(|p| p.values.first()).map_or("value".to_string(), |v| v.0.clone());
+    let label = points
+        .first()
+        .and_then(|p| p.values.first())
+        .map_or("value".to_string(), |v| v.0.clone());
     let mut series = Vec::new();
     if points.iter().any(|p| p.collision_time.is_some()) {
         series.push(SweepSeries {
             label: "first contact (s)".into(),
-            points: points.iter().map(|p| (x(p), p.collision_time.unwrap_or(f64::NAN))).collect(),
+            points: points
+                .iter()
+                .map(|p| (x(p), p.collision_time.unwrap_or(f64::NAN)))
+                .collect(),
         });
     }
     series.push(SweepSeries {

@@ -25,6 +25,11 @@ pub enum ModelError {
     },
 }
 
+/// Instants per warm-started run of [`AnalyticModel::trajectory`]: fixed,
+/// so that the warm starts, and with them every bit of the result, are the
+/// same for any number of threads.
+const TRAJECTORY_RUN: usize = 32;
+
 /// The dragon on a path with a moving head.
 #[derive(Debug)]
 pub struct AnalyticModel<'a> {
@@ -80,13 +85,13 @@ impl<'a> AnalyticModel<'a> {
     }
 
     /// States at every time of `times` (s), in order. The times are split
-    /// into one run of consecutive instants per thread, solved in parallel;
-    /// within a run each instant is warm-started from the previous two
-    /// (their handle offsets extrapolated linearly in time). The result does
-    /// not depend on the number of threads beyond round-off of the final
-    /// Newton step (below 1e-13 m).
+    /// into runs of 32 consecutive instants (`TRAJECTORY_RUN`), solved in
+    /// parallel; within a run each instant is warm-started from the previous
+    /// ones (their handle offsets extrapolated in time). The runs do not
+    /// depend on the number of threads, so neither does the result, to the
+    /// last bit.
     pub fn trajectory(&self, times: &[Second]) -> Result<Vec<ChainState>, ModelError> {
-        let chunk = times.len().div_ceil(rayon::current_num_threads()).max(8);
+        let chunk = TRAJECTORY_RUN;
         let chunks: Vec<Result<Vec<ChainState>, ModelError>> = times
             .par_chunks(chunk)
             .map(|chunk| {

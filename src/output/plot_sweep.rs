@@ -28,7 +28,10 @@ pub fn sweep_plot(
     format: ImageFormat,
     size: (u32, u32),
 ) -> Result<Vec<u8>, PlotError> {
-    if !series.iter().any(|s| s.points.iter().any(|p| p.0.is_finite() && p.1.is_finite())) {
+    if !series
+        .iter()
+        .any(|s| s.points.iter().any(|p| p.0.is_finite() && p.1.is_finite()))
+    {
         return Err(PlotError::Empty("a sweep without finite figures"));
     }
     render(&SweepFigure { x_label, series }, format, size)
@@ -38,13 +41,28 @@ impl Figure for SweepFigure<'_> {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError> {
         let panels = root.split_evenly((self.series.len().max(1), 1));
         for (panel, s) in panels.iter().zip(self.series) {
-            let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
+            let pts: Vec<(f64, f64)> = s
+                .points
+                .iter()
+                .copied()
+                .filter(|p| p.0.is_finite() && p.1.is_finite())
+                .collect();
             if pts.is_empty() {
                 continue;
             }
-            let (x0, x1) = pts.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p.0), b.max(p.0)));
-            let (y0, y1) = pts.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p.1), b.max(p.1)));
-            let pad = |a: f64, b: f64| if b > a { (a - 0.05 * (b - a), b + 0.05 * (b - a)) } else { (a - 1.0, b + 1.0) };
+            let (x0, x1) = pts
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p.0), b.max(p.0)));
+            let (y0, y1) = pts
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p.1), b.max(p.1)));
+            let pad = |a: f64, b: f64| {
+                if b > a {
+                    (a - 0.05 * (b - a), b + 0.05 * (b - a))
+                } else {
+                    (a - 1.0, b + 1.0)
+                }
+            };
             let ((x0, x1), (y0, y1)) = (pad(x0, x1), pad(y0, y1));
             let mut chart = ChartBuilder::on(panel)
                 .margin(12)

@@ -584,9 +584,12 @@ impl Checker<'_> {
                 pitch,
                 circle_radius,
                 ratio,
-            } => Ok(Box::new(
-                formations::double_spiral(*pitch, *circle_radius, *ratio).map_err(|e| self.err("path", e))?,
-            )),
+            } => {
+                self.limit(limits::scurve(*pitch, *circle_radius, None))?;
+                Ok(Box::new(
+                    formations::double_spiral(*pitch, *circle_radius, *ratio).map_err(|e| self.err("path", e))?,
+                ))
+            }
             PathConfig::Spline {
                 points,
                 closed,
