@@ -8,7 +8,7 @@ use crate::output::{
     summary_json, write_file_atomic, write_report, Animation, AnimationModel, DragonPicture, ImageFormat,
     DEFAULT_PICTURE_SIZE,
 };
-use crate::run::{run_analytic, run_engine};
+use crate::run::{run_analytic, run_engine_with_progress};
 use crate::scene::{load_scene, parse_set, Labels, Override};
 use crate::sweep::{sweep, sweep_csv, sweep_figure};
 use anyhow::Context;
@@ -136,6 +136,24 @@ fn progress(total: u64, what: &str, quiet: bool) -> indicatif::ProgressBar {
     bar
 }
 
+/// Runs the engine model on `scene` with a progress bar over its time span
+/// (a spinner while a contact search runs).
+fn engine_with_bar(
+    scene: &crate::scene::Scene,
+    quiet: bool,
+) -> Result<(crate::output::Report, crate::run::EngineFigures), crate::scene::SceneError> {
+    let (t0, t1) = (scene.times[0], scene.t_end);
+    let bar = progress(1000, &format!("‰ of {} simulated by the engine", scene.stem), quiet);
+    if matches!(scene.study, crate::scene::Study::FirstContact { .. }) {
+        bar.set_message("searching for the first contact");
+        bar.enable_steady_tick(std::time::Duration::from_millis(200));
+    }
+    let span = (t1 - t0).max(1e-300);
+    let result = run_engine_with_progress(scene, &|t| bar.set_position((1000.0 * (t - t0) / span) as u64));
+    bar.finish_and_clear();
+    result
+}
+
 /// Runs the command line; errors carry their context for `main` to print.
 pub fn run() -> anyhow::Result<()> {
     let cli = Cli::parse();
@@ -155,7 +173,7 @@ pub fn run() -> anyhow::Result<()> {
             for scene in &loaded {
                 let report = match model {
                     Model::Analytic => run_analytic(scene)?,
-                    Model::Engine => run_engine(scene)?.0,
+                    Model::Engine => engine_with_bar(scene, quiet)?.0,
                 };
                 let mut files = report_files(&report, labels.unwrap_or(report.outputs.labels))
                     .with_context(|| format!("preparing the output of {}", scene.file))?;
@@ -189,7 +207,7 @@ pub fn run() -> anyhow::Result<()> {
         Command::Compare { scene, out, json } => {
             let scene = load_scene(&scene)?;
             let analytic = run_analytic(&scene)?;
-            let (engine, figures) = run_engine(&scene)?;
+            let (engine, figures) = engine_with_bar(&scene, false)?;
             // Compare at the instants both runs hold.
             let common: Vec<_> = analytic
                 .states
@@ -296,7 +314,7 @@ pub fn run() -> anyhow::Result<()> {
             let scene = load_scene(&scene)?;
             let report = run_analytic(&scene)?;
             let html = if engine {
-                let (eng, _) = run_engine(&scene)?;
+                let (eng, _) = engine_with_bar(&scene, false)?;
                 let models = [AnimationModel::from_report(&report), AnimationModel::from_report(&eng)];
                 animation_html(&Animation {
                     path: Some(scene.path.as_ref()),

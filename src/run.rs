@@ -224,6 +224,12 @@ pub struct EngineFigures {
 /// contact study: the search, then the samples before the contact and the
 /// state at it from a second run).
 pub fn run_engine(scene: &Scene) -> Result<(Report, EngineFigures), SceneError> {
+    run_engine_with_progress(scene, &|_| ())
+}
+
+/// Like [`run_engine`], calling `progress` with each sample time (s) as it
+/// is reached (not during a contact search, which runs as one piece).
+pub fn run_engine_with_progress(scene: &Scene, progress: &dyn Fn(f64)) -> Result<(Report, EngineFigures), SceneError> {
     let (t_min, t_max) = (scene.times[0], scene.t_end);
     // Each sample interval is a whole number of steps of at most 1/step_hz.
     let steps = (t_max - t_min) * scene.engine.step_hz + scene.times.len() as f64;
@@ -267,7 +273,7 @@ pub fn run_engine(scene: &Scene) -> Result<(Report, EngineFigures), SceneError> 
         }
         Study::Trajectory { report_times, .. } | Study::Turnaround { report_times, .. } => {
             let mut engine = new_engine()?;
-            report.states = engine.run(&scene.times).map_err(|e| engine_error(scene, e))?;
+            report.states = run_sampled(&mut engine, &scene.times, progress).map_err(|e| engine_error(scene, e))?;
             note(&engine);
             for &t in report_times {
                 if let Some(st) = report.states.iter().find(|s| (s.t - t).abs() < 1e-9) {
@@ -289,7 +295,7 @@ pub fn run_engine(scene: &Scene) -> Result<(Report, EngineFigures), SceneError> 
                 times.push(t_stop);
             }
             let mut sampler = new_engine()?;
-            report.states = sampler.run(&times).map_err(|e| engine_error(scene, e))?;
+            report.states = run_sampled(&mut sampler, &times, progress).map_err(|e| engine_error(scene, e))?;
             note(&sampler);
             if let (Some(c), Some(last)) = (contact, report.states.last()) {
                 report.rows.extend(rows_at(scene, last));
@@ -311,6 +317,20 @@ pub fn run_engine(scene: &Scene) -> Result<(Report, EngineFigures), SceneError> 
         .figures
         .push(("engine_steps".into(), serde_json::json!(figures.steps)));
     Ok((report, figures))
+}
+
+/// The engine's states at `times`, reporting each time to `progress`.
+fn run_sampled(
+    engine: &mut EngineModel<'_>,
+    times: &[f64],
+    progress: &dyn Fn(f64),
+) -> Result<Vec<ChainState>, EngineError> {
+    let mut out = Vec::with_capacity(times.len());
+    for &t in times {
+        out.extend(engine.run(&[t])?);
+        progress(t);
+    }
+    Ok(out)
 }
 
 /// An engine failure in the scene's terms.
