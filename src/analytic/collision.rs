@@ -125,47 +125,48 @@ fn poses(model: &AnalyticModel<'_>, st: &ChainState, out: &mut Vec<BoardPose>) {
 }
 
 /// Non-neighbour pairs whose bounding circles come within `margin`, found
-/// by sort and sweep on x. `order` is kept between calls and re-sorted by
-/// insertion, which is linear when the boards have barely moved.
-fn sweep(
-    boards: &[Board],
-    margin: Meter,
-    order: &mut Vec<usize>,
-    active: &mut Vec<usize>,
-    out: &mut Vec<(usize, usize)>,
-) {
+/// with a uniform grid of cells as wide as the largest reach (two bounding
+/// radii plus the margin): every such pair lies in the same or adjacent
+/// cells, so for any layout of bounded density (a spiral with many turns
+/// included) the cost is O(n log n) for sorting the cells plus the pairs
+/// found. Pairs come out with the front board first, front boards ascending.
+fn sweep(boards: &[Board], margin: Meter, out: &mut Vec<(usize, usize)>) {
     out.clear();
-    if order.len() != boards.len() {
-        order.clear();
-        order.extend(0..boards.len());
+    let n = boards.len();
+    if n < 3 {
+        return;
     }
-    let lo = |k: usize| boards[k].pose.centre.x - boards[k].radius - 0.5 * margin;
-    let hi = |k: usize| boards[k].pose.centre.x + boards[k].radius + 0.5 * margin;
-    for i in 1..order.len() {
-        let k = order[i];
-        let key = lo(k);
-        let mut j = i;
-        while j > 0 && lo(order[j - 1]) > key {
-            order[j] = order[j - 1];
-            j -= 1;
-        }
-        order[j] = k;
+    let r_max = boards.iter().map(|b| b.radius).fold(0.0, f64::max);
+    let cell = 2.0 * r_max + margin;
+    if !(cell.is_finite() && cell > 0.0) {
+        return;
     }
-    active.clear();
-    for &k in order.iter() {
-        let x = lo(k);
-        active.retain(|&j| hi(j) >= x);
-        for &j in active.iter() {
-            let (a, b) = if j < k { (j, k) } else { (k, j) };
-            if b < a + 2 {
-                continue;
-            }
-            let reach = boards[a].radius + boards[b].radius + margin;
-            if (boards[a].pose.centre - boards[b].pose.centre).norm_squared() < reach * reach {
-                out.push((a, b));
+    // Saturating float-to-int casts: non-finite or huge centres land in an
+    // edge cell rather than panicking; the reach test below decides.
+    let key = |k: usize| {
+        let c = boards[k].pose.centre;
+        ((c.x / cell).floor() as i64, (c.y / cell).floor() as i64)
+    };
+    // Cells sorted by (column, row): the three cells (cx + dx, cy − 1..=cy + 1)
+    // of a column are contiguous, so each board scans three ranges.
+    let mut cells: Vec<(i64, i64, usize)> = (0..n).map(|k| (key(k).0, key(k).1, k)).collect();
+    cells.sort_unstable();
+    for a in 0..n {
+        let (cx, cy) = key(a);
+        for dx in -1..=1i64 {
+            let col = cx.saturating_add(dx);
+            let lo = cells.partition_point(|&(x, y, _)| (x, y) < (col, cy.saturating_sub(1)));
+            let hi = cells.partition_point(|&(x, y, _)| (x, y) <= (col, cy.saturating_add(1)));
+            for &(_, _, b) in &cells[lo..hi] {
+                if b < a + 2 {
+                    continue;
+                }
+                let reach = boards[a].radius + boards[b].radius + margin;
+                if (boards[a].pose.centre - boards[b].pose.centre).norm_squared() < reach * reach {
+                    out.push((a, b));
+                }
             }
         }
-        active.push(k);
     }
 }
 
@@ -183,7 +184,7 @@ pub(crate) fn broad_phase(boards: &[BoardPose], margin: Meter, out: &mut Vec<(us
             radius: pose.bounding_radius(),
         })
         .collect();
-    sweep(&data, margin, &mut Vec::new(), &mut Vec::new(), out);
+    sweep(&data, margin, out);
     out.sort_unstable();
 }
 
