@@ -136,6 +136,17 @@ fn progress(total: u64, what: &str, quiet: bool) -> indicatif::ProgressBar {
     bar
 }
 
+/// A spinner on stderr that ticks by itself, hidden like [`progress`].
+fn spinner(message: &str, quiet: bool) -> indicatif::ProgressBar {
+    let bar = progress(0, "", quiet);
+    if !bar.is_hidden() {
+        bar.set_style(indicatif::ProgressStyle::default_spinner());
+        bar.set_message(message.to_string());
+        bar.enable_steady_tick(std::time::Duration::from_millis(120));
+    }
+    bar
+}
+
 /// Runs the engine model on `scene` with a progress bar over its time span
 /// (a spinner while a contact search runs).
 fn engine_with_bar(
@@ -172,7 +183,17 @@ pub fn run() -> anyhow::Result<()> {
             let mut outputs = Vec::new();
             for scene in &loaded {
                 let report = match model {
-                    Model::Analytic => run_analytic(scene)?,
+                    Model::Analytic => {
+                        // Most scenes take milliseconds; studies (question 4's
+                        // shortening study, say) take seconds: show a spinner.
+                        let bar = spinner(
+                            &format!("{}: running the {} study", scene.stem, scene.study.kind()),
+                            quiet,
+                        );
+                        let report = run_analytic(scene);
+                        bar.finish_and_clear();
+                        report?
+                    }
                     Model::Engine => engine_with_bar(scene, quiet)?.0,
                 };
                 let mut files = report_files(&report, labels.unwrap_or(report.outputs.labels))

@@ -57,3 +57,23 @@ fn integer_fields_take_whole_numbers() {
     .unwrap_err();
     assert!(err.to_string().contains("whole number"), "{err}");
 }
+
+#[test]
+fn a_sweep_of_question_two_matches_single_runs() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/q2_collision.ron");
+    let source = std::fs::read_to_string(path).unwrap();
+    let points = sweep(
+        &source,
+        path,
+        &[parse_set("path.pitch=0.45,0.50,0.55").unwrap()],
+        &|| (),
+    )
+    .unwrap();
+    for p in &points {
+        let text = source.replace("pitch: 0.55", &format!("pitch: {}", p.values[0].1));
+        let single = run_analytic(&parse_scene(&text, path).unwrap()).unwrap();
+        assert_eq!(*p, figures(&single, p.values.clone()));
+    }
+    assert!((points[2].collision_time.unwrap() - 412.473838).abs() < 1e-6);
+    assert_eq!(points[2].colliding_boards, Some((1, 9)));
+}
