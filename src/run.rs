@@ -11,18 +11,22 @@ use crate::scene::{Scene, SceneError, Study, MAX_ENGINE_STEPS};
 use crate::studies::{max_head_speed, min_pitch, shortening_study, StudyError};
 use serde_json::json;
 
-/// Runs `scene` with the analytic model.
-pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
-    let (t_min, t_max) = (scene.times[0], scene.t_end);
-    let head = HeadMotion::new(
+/// The scene's head motion over its time span (both models use it).
+pub fn head_motion(scene: &Scene) -> HeadMotion {
+    HeadMotion::new(
         scene.path.as_ref(),
         scene.head_q0,
         scene.head_speed,
         scene.integrator,
-        t_min,
-        t_max,
-    );
-    let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head);
+        scene.times[0],
+        scene.t_end,
+    )
+}
+
+/// Runs `scene` with the analytic model.
+pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
+    let (t_min, t_max) = (scene.times[0], scene.t_end);
+    let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head_motion(scene));
     // The dragon must fit behind its start before anything else.
     model.state(t_min).map_err(|e| model_error(scene, e))?;
     let mut report = Report::new(scene, "analytic");
@@ -243,16 +247,7 @@ pub fn run_engine_with_progress(scene: &Scene, progress: &dyn Fn(f64)) -> Result
             ),
         ));
     }
-    let head = || {
-        HeadMotion::new(
-            scene.path.as_ref(),
-            scene.head_q0,
-            scene.head_speed,
-            scene.integrator,
-            t_min,
-            t_max,
-        )
-    };
+    let head = || head_motion(scene);
     let new_engine = || {
         EngineModel::new(scene.path.as_ref(), &scene.dragon, head(), scene.engine, t_min)
             .map_err(|e| engine_error(scene, e))

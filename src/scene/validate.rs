@@ -279,14 +279,7 @@ impl Checker<'_> {
                 report_times,
                 report_handles,
             } => {
-                for &rt in report_times {
-                    self.num(
-                        "study.report_times",
-                        rt,
-                        rt >= start && rt <= end,
-                        &format!("report times must lie in time.start..=time.end = {start}..={end}"),
-                    )?;
-                }
+                self.report_times(report_times, start, end)?;
                 Study::Trajectory {
                     report_times: report_times.clone(),
                     report_handles: handles(report_handles, "study.report_handles")?,
@@ -342,14 +335,7 @@ impl Checker<'_> {
                 let Some(sc) = &scurve else {
                     return Err(self.err("study", "the Turnaround study needs a Turnaround path"));
                 };
-                for &rt in report_times {
-                    self.num(
-                        "study.report_times",
-                        rt,
-                        rt >= start && rt <= end,
-                        &format!("report times must lie in time.start..=time.end = {start}..={end}"),
-                    )?;
-                }
+                self.report_times(report_times, start, end)?;
                 for &k in ratios {
                     self.num("study.ratios", k, k > 0.0, "radius ratios must be > 0")?;
                 }
@@ -448,6 +434,19 @@ impl Checker<'_> {
             entry_radius: *entry_radius,
         };
         SCurve::design(spec).map(Some).map_err(|e| self.err("path", e))
+    }
+
+    /// Every report time lies in the time span.
+    fn report_times(&self, times: &[f64], start: f64, end: f64) -> Result<(), SceneError> {
+        for &rt in times {
+            self.num(
+                "study.report_times",
+                rt,
+                rt >= start && rt <= end,
+                &format!("report times must lie in time.start..=time.end = {start}..={end}"),
+            )?;
+        }
+        Ok(())
     }
 
     fn engine(&self, e: &EngineConfig) -> Result<EngineSettings, SceneError> {
