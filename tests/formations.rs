@@ -12,7 +12,7 @@ use benchdragon::engine::{EngineModel, EngineSettings};
 use benchdragon::motion::{HeadIntegrator, HeadMotion};
 use benchdragon::path::{
     circle, double_spiral, figure_eight, serpentine, spline, start_for, CompositePath, FormationError, Path,
-    PathSample, SplineOptions,
+    SplineOptions,
 };
 use nalgebra::Point2;
 
@@ -270,51 +270,6 @@ fn the_default_start_puts_the_whole_dragon_on_the_formation() {
     assert_eq!(start_for(&ds, dragon.spacings()).unwrap(), 0.0);
 }
 
-/// `Path::nearest_q` of the crate stops only when a Newton step is below
-/// 1e-15·(1 + |q|), but on a composite path the round-off of q is set by the
-/// piece's own parameter (about 1e-14 m of arc on the double spiral's
-/// coil-in piece, |θ| ≈ 16.6, and on a 60 m arc near Q = 0), so it jitters
-/// above that bound and fails from a hint off along the path. This wrapper
-/// runs the same Newton iteration but stops once a step moves the point by
-/// at most 1e-13·(1 + |p|) m.
-#[derive(Debug)]
-struct SaneNearest<'a>(&'a CompositePath);
-
-impl Path for SaneNearest<'_> {
-    fn q_range(&self) -> (f64, f64) {
-        self.0.q_range()
-    }
-    fn s_of_q(&self, q: f64) -> f64 {
-        self.0.s_of_q(q)
-    }
-    fn q_of_s(&self, s: f64) -> f64 {
-        self.0.q_of_s(s)
-    }
-    fn sample(&self, q: f64) -> PathSample {
-        self.0.sample(q)
-    }
-    fn curvature_bound(&self, q_lo: f64, q_hi: f64) -> f64 {
-        self.0.curvature_bound(q_lo, q_hi)
-    }
-    fn nearest_q(&self, p: Point2<f64>, q_hint: f64) -> Option<f64> {
-        let (lo, hi) = self.q_range();
-        let mut q = q_hint.clamp(lo, hi);
-        for _ in 0..50 {
-            let smp = self.sample(q);
-            let r = smp.point - p;
-            let g = r.dot(&smp.dp);
-            let h = smp.dp.norm_squared() + r.dot(&smp.ddp);
-            let step = if h > 0.0 { g / h } else { g / smp.dp.norm_squared() };
-            let next = (q - step).clamp(lo, hi);
-            if (next - q).abs() * smp.dp.norm() <= 1e-13 * (1.0 + p.coords.norm()) {
-                return Some(next);
-            }
-            q = next;
-        }
-        None
-    }
-}
-
 /// Largest chord error, path distance (both of the analytic model) and
 /// engine deviation from it (m) of a dragon of `body` body boards on `path`
 /// over `span` (s), sampled every second. The path distance is searched by
@@ -356,10 +311,8 @@ fn run_scene(path: &dyn Path, body: usize, span: (f64, f64)) -> (f64, f64, f64) 
 fn a_short_dragon_keeps_its_chords_and_the_path_and_the_engine_agrees_on_every_formation() {
     let mut failures = Vec::new();
     for (name, path, span) in formations() {
-        // The crate's own nearest-point search fails here (see `SaneNearest`).
-        let sane = SaneNearest(&path);
         for body in [20, 38] {
-            let (chord, on_path, dev) = run_scene(&sane, body, span);
+            let (chord, on_path, dev) = run_scene(&path, body, span);
             println!("{name:>14} {body:>2} body boards: chord {chord:.1e} m, path {on_path:.1e} m, engine {dev:.1e} m");
             // The engine's error comes from the curvature jumps at G1 joints
             // (its drive predicts each handle from last step's acceleration)
