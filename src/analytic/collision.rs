@@ -270,10 +270,21 @@ impl Frame {
     fn build(&mut self, model: &AnalyticModel<'_>, t: Second, warm: Option<&ChainState>) -> Result<(), ModelError> {
         model.state_into(t, warm, &mut self.state)?;
         self.t = t;
+        let count = self.state.len() - 1;
+        self.fill_boards(model, count);
+        self.segments.clear();
+        self.segments.extend(self.boards.chunks(SEGMENT).map(Segment::of));
+        self.supers.clear();
+        self.supers.extend(self.boards.chunks(SEGMENT * SUPER).map(Segment::of));
+        Ok(())
+    }
+
+    /// Boards 0..count from the state: poses, twists, bounding discs.
+    fn fill_boards(&mut self, model: &AnalyticModel<'_>, count: usize) {
         board_twists(&self.state, model.dragon, &mut self.twists);
         self.boards.clear();
         let st = &self.state;
-        self.boards.extend((0..st.len() - 1).zip(&self.twists).map(|(k, tw)| {
+        self.boards.extend((0..count).zip(&self.twists).map(|(k, tw)| {
             let pose = st.board(model.dragon, k);
             Board {
                 pose,
@@ -282,11 +293,6 @@ impl Frame {
             }
         }));
         self.fill_discs();
-        self.segments.clear();
-        self.segments.extend(self.boards.chunks(SEGMENT).map(Segment::of));
-        self.supers.clear();
-        self.supers.extend(self.boards.chunks(SEGMENT * SUPER).map(Segment::of));
-        Ok(())
     }
 
     /// The first `boards` boards only, at `t`, warm-started from the
@@ -309,18 +315,7 @@ impl Frame {
         );
         model.partial_state_into(t, boards, Some(guess), &mut self.state)?;
         self.t = t;
-        board_twists(&self.state, model.dragon, &mut self.twists);
-        self.boards.clear();
-        let st = &self.state;
-        self.boards.extend((0..boards).zip(&self.twists).map(|(k, tw)| {
-            let pose = st.board(model.dragon, k);
-            Board {
-                pose,
-                twist: *tw,
-                radius: pose.bounding_radius(),
-            }
-        }));
-        self.fill_discs();
+        self.fill_boards(model, boards);
         self.segments.clear();
         self.supers.clear();
         Ok(())

@@ -28,7 +28,7 @@ use super::Report;
 use crate::chain::ChainState;
 use crate::dragon::DragonSpec;
 use crate::path::Path;
-use crate::units::{Meter, Second};
+use crate::units::Second;
 use serde_json::{json, Value};
 
 /// Most frames kept per model (default of [`Animation::max_frames`]).
@@ -286,26 +286,10 @@ fn subsample(n: usize, max: usize) -> Vec<usize> {
 /// (at least 5 m) either side, within the path's domain, every 5 cm or
 /// coarser so that at most [`MAX_PATH_POINTS`] points are kept.
 fn path_points(path: &dyn Path, models: &[AnimationModel<'_>]) -> Vec<(f64, f64)> {
-    let (lo, hi) = models
+    let s = models
         .iter()
-        .flat_map(|m| m.frames.iter().flat_map(|f| &f.s))
-        .filter(|s| s.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &s| (a.min(s), b.max(s)));
-    if !(lo.is_finite() && hi.is_finite()) {
-        return Vec::new();
-    }
-    let margin: Meter = (0.1 * (hi - lo)).max(5.0);
-    let (s_min, s_max) = path.s_range();
-    let (a, b) = ((lo - margin).max(s_min), (hi + margin).min(s_max));
-    if !(a.is_finite() && b.is_finite() && b > a) {
-        return Vec::new();
-    }
-    let steps = (((b - a) / 0.05).ceil() as usize).clamp(2, MAX_PATH_POINTS - 1);
-    (0..=steps)
-        .map(|i| path.point(a + (b - a) * i as f64 / steps as f64))
-        .filter(|p| p.x.is_finite() && p.y.is_finite())
-        .map(|p| (p.x, p.y))
-        .collect()
+        .flat_map(|m| m.frames.iter().flat_map(|f| f.s.iter().copied()));
+    super::plot_dragon::path_around(path, s, MAX_PATH_POINTS - 1)
 }
 
 fn html_escape(s: &str) -> String {

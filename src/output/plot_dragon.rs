@@ -83,10 +83,17 @@ pub fn dragon_picture(
 /// Path samples over the arc length the dragon covers plus a margin of a
 /// tenth of that span (at least 5 m), within the path's own domain.
 fn path_polyline(path: &dyn Path, state: &ChainState) -> Vec<(f64, f64)> {
-    let (lo, hi) = state
-        .s
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &s| (a.min(s), b.max(s)));
+    path_around(path, state.s.iter().copied(), 8000)
+}
+
+/// Path samples every 5 cm (coarser if that needs more than `max_steps`
+/// steps) over the arc lengths `s` (m) span, plus a tenth of that span (at
+/// least 5 m) either side, within the path's own domain. Shared by the
+/// pictures and the animation page.
+pub(crate) fn path_around(path: &dyn Path, s: impl Iterator<Item = f64>, max_steps: usize) -> Vec<(f64, f64)> {
+    let (lo, hi) = s
+        .filter(|s| s.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| (a.min(s), b.max(s)));
     if !lo.is_finite() || !hi.is_finite() {
         return Vec::new();
     }
@@ -96,7 +103,7 @@ fn path_polyline(path: &dyn Path, state: &ChainState) -> Vec<(f64, f64)> {
     if !(a.is_finite() && b.is_finite() && b > a) {
         return Vec::new();
     }
-    let steps = (((b - a) / 0.05).ceil() as usize).clamp(2, 8000);
+    let steps = (((b - a) / 0.05).ceil() as usize).clamp(2, max_steps);
     (0..=steps)
         .map(|i| path.point(a + (b - a) * i as f64 / steps as f64))
         .filter(|p| p.x.is_finite() && p.y.is_finite())
