@@ -2,8 +2,12 @@
 //! placed behind it by root finding, speeds by projection, and exact
 //! board-overlap tests with a time of first contact found by root finding.
 
+mod broad_phase;
+mod certify;
 mod collision;
+mod frame;
 mod model;
+mod shift;
 
 pub use self::collision::{first_contact, min_separation, Contact, ContactOptions, PairGap};
 // Head motion is shared with the engine model; re-exported here for convenience.
