@@ -3,7 +3,9 @@
 //! (a head that reaches the path's end, a start the dragon cannot trail
 //! behind) are reported against the scene field that caused them.
 
-use crate::analytic::{first_contact, AnalyticModel, ContactOptions, HeadError, HeadMotion, ModelError};
+use crate::analytic::{
+    first_contact, min_separation, AnalyticModel, ContactOptions, HeadError, HeadMotion, ModelError,
+};
 use crate::chain::{ChainError, ChainState};
 use crate::engine::{EngineError, EngineModel};
 use crate::output::{ContactReport, Report, ReportRow};
@@ -27,8 +29,10 @@ pub fn head_motion(scene: &Scene) -> HeadMotion {
 pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
     let (t_min, t_max) = (scene.times[0], scene.t_end);
     let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head_motion(scene));
-    // The dragon must fit behind its start before anything else.
-    model.state(t_min).map_err(|e| model_error(scene, e))?;
+    // The dragon must fit behind its start, clear of itself, before
+    // anything else.
+    let start = model.state(t_min).map_err(|e| model_error(scene, e))?;
+    check_start_clear(scene, &model, &start)?;
     let mut report = Report::new(scene, "analytic");
     match &scene.study {
         Study::Trajectory { report_times, .. } => {
@@ -163,6 +167,36 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
     Ok(report)
 }
 
+/// Refuses a start at which two non-neighbour boards overlap, for studies
+/// that do not allow it ([`Study::refuses_start_overlap`]): such a start
+/// is almost always a path that crosses itself under the dragon, or a start
+/// too deep in a tight spiral, and no board can be where the scene puts it.
+pub fn check_start_clear(scene: &Scene, model: &AnalyticModel<'_>, start: &ChainState) -> Result<(), SceneError> {
+    if !scene.study.refuses_start_overlap() {
+        return Ok(());
+    }
+    let Some(g) = min_separation(model, start, 0.0).filter(|g| g.gap < 0.0) else {
+        return Ok(());
+    };
+    let (a, b) = g.boards;
+    let (pa, pb) = (start.board(&scene.dragon, a), start.board(&scene.dragon, b));
+    let at = nalgebra::center(&pa.centre, &pb.centre);
+    Err(scene.error(
+        "head.start",
+        format!(
+            "at the start (t = {} s) boards {} and {} overlap by {:.4} m near ({:.3}, {:.3}) m: the path crosses \
+             itself, or its turns lie too close, under the dragon. Start the head elsewhere or use fewer boards; \
+             if the formation crosses itself on purpose, set `allow_overlap: true` in the study",
+            start.t,
+            a + 1,
+            b + 1,
+            -g.gap,
+            at.x,
+            at.y
+        ),
+    ))
+}
+
 /// Largest error of a chord against its board's handle spacing, per metre
 /// of the larger of 1 m, the spacing and the handle's distance from the
 /// origin.
@@ -267,6 +301,9 @@ pub fn run_engine_with_progress(scene: &Scene, progress: &dyn Fn(f64)) -> Result
             ));
         }
         Study::Trajectory { report_times, .. } | Study::Turnaround { report_times, .. } => {
+            let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head());
+            let start = model.state(t_min).map_err(|e| model_error(scene, e))?;
+            check_start_clear(scene, &model, &start)?;
             let mut engine = new_engine()?;
             report.states = run_sampled(&mut engine, &scene.times, progress).map_err(|e| engine_error(scene, e))?;
             note(&engine);

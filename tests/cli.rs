@@ -174,6 +174,46 @@ fn a_start_point_off_the_path_is_refused() {
     );
 }
 
+/// Ten boards on a circle of 2 m radius (12.6 m round): the dragon's 20 m
+/// of chain lies on itself at the start.
+const WRAPPED: &str = r#"
+Scene(
+    name: "wrapped",
+    dragon: Standard(body_count: 8),
+    path: Circle(radius: 2.0, laps: 4),
+    head: (speed: 1.0, start: Fit),
+    time: (start: 0.0, end: 2.0, step: 1.0),
+    study: Trajectory(report_times: [0.0]),
+)
+"#;
+
+#[test]
+fn a_path_under_the_dragon_that_it_lies_on_twice_is_refused() {
+    fails_with(
+        WRAPPED,
+        &["bad.ron:6:", "head.start", "overlap", "crosses", "allow_overlap"],
+    );
+}
+
+#[test]
+fn an_overlap_at_the_start_is_run_when_the_scene_allows_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write_scene(
+        dir.path(),
+        "wrapped.ron",
+        &WRAPPED.replace(
+            "Trajectory(report_times: [0.0])",
+            "Trajectory(report_times: [0.0], allow_overlap: true)",
+        ),
+    );
+    let out = dir.path().join("out");
+    cargo_bin_cmd!("benchdragon")
+        .args(["run", scene.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"])
+        .assert()
+        .success();
+    assert!(out.join("wrapped/summary.json").is_file());
+}
+
 #[test]
 fn one_bad_scene_writes_nothing_for_the_good_ones() {
     let dir = tempfile::tempdir().unwrap();

@@ -300,6 +300,11 @@ pub enum StudyConfig {
         /// 151, 201 and the tail's rear handle).
         #[serde(default)]
         report_handles: Option<Vec<usize>>,
+        /// Whether boards may overlap at the start, as where a formation
+        /// crosses itself under the dragon on purpose (default: `false`:
+        /// such a start is refused, naming the boards).
+        #[serde(default)]
+        allow_overlap: bool,
     },
     /// Coil until two boards first touch; report the instant and the pair.
     FirstContact {
@@ -339,6 +344,11 @@ pub enum StudyConfig {
         /// Entry radii (m) of the shortening study (default: the circle's).
         #[serde(default)]
         entry_radii: Vec<f64>,
+        /// Whether boards may overlap at the start, as where a formation
+        /// crosses itself under the dragon on purpose (default: `false`:
+        /// such a start is refused, naming the boards).
+        #[serde(default)]
+        allow_overlap: bool,
     },
     /// Question 5 on a `Turnaround` path: the largest constant head speed for
     /// which no handle exceeds `speed_limit` over the whole passage.

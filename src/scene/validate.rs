@@ -69,6 +69,8 @@ pub enum Study {
         report_times: Vec<Second>,
         /// Handles for the summary.
         report_handles: Vec<usize>,
+        /// Whether boards may overlap at the start.
+        allow_overlap: bool,
     },
     /// The first contact of two non-neighbour boards.
     FirstContact {
@@ -88,6 +90,8 @@ pub enum Study {
         report_handles: Vec<usize>,
         /// The shortening study, if asked for.
         shortening: Option<ShorteningOptions>,
+        /// Whether boards may overlap at the start.
+        allow_overlap: bool,
     },
     /// Question 5's head-speed limit.
     MaxHeadSpeed {
@@ -97,6 +101,16 @@ pub enum Study {
 }
 
 impl Study {
+    /// Whether the study refuses a start at which boards overlap
+    /// (`Trajectory` and `Turnaround` unless `allow_overlap`; a
+    /// `FirstContact` study reports such a start as its answer).
+    pub fn refuses_start_overlap(&self) -> bool {
+        match self {
+            Study::Trajectory { allow_overlap, .. } | Study::Turnaround { allow_overlap, .. } => !allow_overlap,
+            _ => false,
+        }
+    }
+
     /// Short name used in summaries: `trajectory`, `first_contact`.
     pub fn kind(&self) -> &'static str {
         match self {
@@ -278,11 +292,13 @@ impl Checker<'_> {
             StudyConfig::Trajectory {
                 report_times,
                 report_handles,
+                allow_overlap,
             } => {
                 self.report_times(report_times, start, end)?;
                 Study::Trajectory {
                     report_times: report_times.clone(),
                     report_handles: handles(report_handles, "study.report_handles")?,
+                    allow_overlap: *allow_overlap,
                 }
             }
             StudyConfig::FirstContact { report_handles } => Study::FirstContact {
@@ -331,6 +347,7 @@ impl Checker<'_> {
                 report_handles,
                 ratios,
                 entry_radii,
+                allow_overlap,
             } => {
                 let Some(sc) = &scurve else {
                     return Err(self.err("study", "the Turnaround study needs a Turnaround path"));
@@ -357,6 +374,7 @@ impl Checker<'_> {
                     report_times: report_times.clone(),
                     report_handles: handles(report_handles, "study.report_handles")?,
                     shortening,
+                    allow_overlap: *allow_overlap,
                 }
             }
             StudyConfig::MaxHeadSpeed { speed_limit } => {
