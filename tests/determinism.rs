@@ -10,7 +10,11 @@ use benchdragon::scene::{load_scene, Labels};
 use std::path::Path;
 
 /// FNV-1a 64 of question 1's `trajectory.csv` (scenes/q1_coil_in.ron).
-const Q1_TRAJECTORY_FNV1A: u64 = 0xfb5d_c300_2328_593f;
+/// A change of the chain solver that moves a handle by less than its
+/// tolerance can still flip a printed last digit; the value was last
+/// renewed when the solver began expanding the root's sample in a Taylor
+/// series (the table then moved by at most 1.3e-11 m and 1e-12 m/s).
+const Q1_TRAJECTORY_FNV1A: u64 = 0xa4d5_c4ff_7cb3_d308;
 
 /// FNV-1a, 64 bits: stable across Rust versions, unlike `std::hash`.
 fn fnv1a64(bytes: &[u8]) -> u64 {

@@ -7,7 +7,9 @@
 //! σ < L, so the root has σ ≥ L.
 //!
 //! Method: Newton's method on F(q) = |P(q) − P_i|² − L², started from the
-//! previous instant's offset q_{i+1} − q_i (or from s_i − L), then
+//! previous instant's offset q_{i+1} − q_i (cold: from the offset of the
+//! board ahead, scaled to this spacing; for the first board, from s_i − L),
+//! then
 //! *certified*: with |d''| ≤ 1/d + κ_max (κ_max a curvature bound over the
 //! chord's arc), d' > 0 on all of [L, σ*] when
 //! (σ* − L)·(1/(2L − σ*) + κ_max) ≤ d'(σ*), so d rises monotonically to L
@@ -15,6 +17,11 @@
 //! hold (near a spiral's centre, where a chord can span most of a turn),
 //! a marching search takes over that moves back only by steps shown not to
 //! skip a root, then brackets the root and solves it by safeguarded Newton.
+//!
+//! The last Newton step is a few 1e-9 of the parameter, so on an analytic
+//! stretch of path ([`Path::analytic_on`]) the root's point and derivatives
+//! come from the Taylor series about the last iterate, to round-off, which
+//! spares one path sample (a sine and a cosine on a spiral) per handle.
 
 use super::ChainState;
 use crate::numeric::{newton_bracketed, Tolerance};
@@ -78,6 +85,10 @@ pub fn solve_chain(
     for (i, &spacing) in spacings.iter().enumerate() {
         let guess = match warm {
             Some(w) => out.q[i] + (w.q[i + 1] - w.q[i]),
+            // Cold: the offset of the board ahead, scaled to this spacing
+            // (the path bends little from one board to the next), which
+            // spares the arc-length inverse.
+            None if i > 0 => out.q[i] + (out.q[i] - out.q[i - 1]) * spacing / spacings[i - 1],
             None => path.q_of_s(out.s[i] - spacing),
         };
         let root = place_one(path, out, i, spacing, Some(guess), tol)?;
@@ -96,12 +107,34 @@ struct Placed {
     sample: PathSample,
 }
 
+/// Largest Newton step Δ, relative to the path's bending (|Δ|·|P''| ≤ this
+/// × |P'|), across which the root's sample is expanded in a Taylor series
+/// from the last iterate's instead of evaluated: the point's error is then
+/// of order |P'''|·Δ³ and the tangent's of order |P'''|·Δ², below round-off
+/// (the steps accepted near the root are 1e-8 and less).
+const TAYLOR_STEP: f64 = 1e-8;
+
 impl Placed {
     fn at(path: &dyn Path, q: f64) -> Self {
         Self {
             q,
             s: path.s_of_q(q),
             sample: path.sample(q),
+        }
+    }
+
+    /// The placed handle at `q` = the sample's parameter + `delta`, from
+    /// the second-order expansion of `from` (the path must be analytic
+    /// between them).
+    fn taylor(path: &dyn Path, q: f64, from: &PathSample, delta: f64) -> Self {
+        Self {
+            q,
+            s: path.s_of_q(q),
+            sample: PathSample {
+                point: from.point + from.dp * delta + from.ddp * (0.5 * delta * delta),
+                dp: from.dp + from.ddp * delta,
+                ddp: from.ddp,
+            },
         }
     }
 }
@@ -143,7 +176,11 @@ fn place_one(
             let ddf = 2.0 * (smp.dp.norm_squared() + r.dot(&smp.ddp));
             let c = (0.5 * ddf / df).abs();
             if step.abs() <= tol.width(q) || c * step * step <= 0.1 * tol.width(next) {
-                let root = Placed::at(path, next);
+                let root = if step.abs() * smp.ddp.norm() <= TAYLOR_STEP * smp.dp.norm() && path.analytic_on(next, q) {
+                    Placed::taylor(path, next, &smp, -step)
+                } else {
+                    Placed::at(path, next)
+                };
                 if certified_first(path, qi, si, spacing, &root, pi) {
                     return Ok(root);
                 }

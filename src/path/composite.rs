@@ -351,6 +351,13 @@ impl Path for CompositePath {
         }
     }
 
+    fn analytic_on(&self, q_lo: f64, q_hi: f64) -> bool {
+        let (lo, hi) = (q_lo.min(q_hi), q_lo.max(q_hi));
+        let j = self.piece_at_q(lo);
+        let p = &self.pieces[j];
+        j == self.piece_at_q(hi) && lo > p.big_q.0 && p.piece.path.analytic_on(p.local_q(lo), p.local_q(hi))
+    }
+
     fn curvature_bound(&self, q_lo: f64, q_hi: f64) -> PerMeter {
         let (lo, hi) = (q_lo.min(q_hi), q_lo.max(q_hi));
         self.pieces
@@ -397,6 +404,19 @@ mod tests {
         assert_eq!(c.curvature_bound(-2.0, -1.0), 0.0);
         assert_eq!(c.curvature_bound(-1.0, 0.5), 1.0);
         assert_eq!(c.curvature_bound(-1.0, 10.0), 1.0);
+    }
+
+    #[test]
+    fn the_path_is_analytic_inside_a_piece_and_not_across_a_joint() {
+        let c = line_arc_line();
+        let (j0, j1) = (c.piece_q_range(1).0, c.piece_q_range(1).1);
+        assert!(c.analytic_on(j0 - 2.0, j0 - 1.0));
+        assert!(c.analytic_on(j0 + 0.1, j1 - 0.1));
+        assert!(!c.analytic_on(j0 - 1e-9, j0 + 1e-9));
+        assert!(!c.analytic_on(j1 + 1e-9, j1 - 1e-9));
+        // A joint belongs to the piece before it: an interval starting on it
+        // spans two pieces' formulas.
+        assert!(!c.analytic_on(j0, j0 + 0.5));
     }
 
     #[test]

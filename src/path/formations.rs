@@ -494,6 +494,10 @@ impl Path for Bend {
             ddp: (n * cos - t * sin) * k,
         }
     }
+    fn analytic_on(&self, _q_lo: f64, _q_hi: f64) -> bool {
+        true
+    }
+
     fn curvature_bound(&self, _q_lo: f64, _q_hi: f64) -> PerMeter {
         self.curvature.abs()
     }

@@ -63,6 +63,13 @@ pub trait Path: Send + Sync + std::fmt::Debug {
     fn sample(&self, q: f64) -> PathSample;
     /// An upper bound of |κ| (1/m) over the parameter interval `[q_lo, q_hi]`.
     fn curvature_bound(&self, q_lo: f64, q_hi: f64) -> PerMeter;
+    /// Whether the path is one analytic piece on `[q_lo, q_hi]` (no joint
+    /// where a derivative jumps), so that a Taylor expansion of
+    /// [`Path::sample`] across the interval converges (default: `false`,
+    /// which is always safe; it only costs the chain solver a sample).
+    fn analytic_on(&self, _q_lo: f64, _q_hi: f64) -> bool {
+        false
+    }
 
     /// Domain in arc length (m).
     fn s_range(&self) -> (Meter, Meter) {

@@ -78,6 +78,10 @@ impl Path for Line {
             ddp: Vector2::zeros(),
         }
     }
+    fn analytic_on(&self, _q_lo: f64, _q_hi: f64) -> bool {
+        true
+    }
+
     fn curvature_bound(&self, _q_lo: f64, _q_hi: f64) -> PerMeter {
         0.0
     }
@@ -167,6 +171,10 @@ impl Path for Arc {
             ddp: -radial / self.radius,
         }
     }
+    fn analytic_on(&self, _q_lo: f64, _q_hi: f64) -> bool {
+        true
+    }
+
     fn curvature_bound(&self, _q_lo: f64, _q_hi: f64) -> PerMeter {
         1.0 / self.radius
     }

@@ -207,6 +207,10 @@ impl Path for Spiral {
         }
     }
 
+    fn analytic_on(&self, _q_lo: f64, _q_hi: f64) -> bool {
+        true
+    }
+
     fn curvature_bound(&self, q_lo: f64, q_hi: f64) -> PerMeter {
         let (a, b) = (self.theta_of_q(q_lo), self.theta_of_q(q_hi));
         self.curvature_at_theta(a.min(b).max(0.0))
