@@ -438,5 +438,6 @@ pub fn model_error(scene: &Scene, e: ModelError) -> SceneError {
         ModelError::Chain { t, source } => {
             scene.error("path", format!("at t = {t} s the chain cannot be placed: {source}"))
         }
+        e @ ModelError::SearchStalled { .. } => scene.error("path", e),
     }
 }

@@ -42,7 +42,7 @@ pub struct ContactOptions {
     /// Cap on certified intervals (default: `1_000_000`).
     pub max_steps: usize,
     /// Whether to certify only the pairs the chain's shift symmetry leaves,
-    /// once it applies (default: `true`); see [`super::shift`]. Off, every
+    /// once it applies (default: `true`); see the `shift` module. Off, every
     /// pair is certified on every interval: the same answer, more slowly.
     pub shift_symmetry: bool,
 }
@@ -366,7 +366,8 @@ pub fn first_contact(model: &AnalyticModel<'_>, opts: ContactOptions) -> Result<
     let start_state = cur.state.clone();
     let mut forward = opts.shift_symmetry && model.head.speed() > 0.0;
     let mut window_passed = false;
-    for steps in 0..opts.max_steps {
+    let mut steps = 0;
+    while steps < opts.max_steps {
         if t >= opts.t_end {
             return Ok(None);
         }
@@ -432,15 +433,9 @@ pub fn first_contact(model: &AnalyticModel<'_>, opts: ContactOptions) -> Result<
         t = cur.t;
         h = h_next;
         window_passed = window_passed || symmetry.window_passed(&start_state, &cur.state);
+        steps += 1;
     }
-    Err(ModelError::Chain {
-        t,
-        source: crate::chain::ChainError::NoRoot {
-            handle: 0,
-            ahead: 0,
-            spacing: 0.0,
-        },
-    })
+    Err(ModelError::SearchStalled { t, steps })
 }
 
 /// Smallest gap (m) over the non-neighbour pairs whose bounding circles come

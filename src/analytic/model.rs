@@ -23,6 +23,18 @@ pub enum ModelError {
         /// The chain solver's reason.
         source: ChainError,
     },
+    /// The contact search could not certify the next interval, even at its
+    /// time accuracy, or ran out of intervals.
+    #[error(
+        "the contact search stalled at t = {t} s after {steps} certified intervals: the boards' motion there \
+         is too irregular to certify (a chord near tangency, or a handle that jumps)"
+    )]
+    SearchStalled {
+        /// Time reached (s).
+        t: Second,
+        /// Intervals certified.
+        steps: usize,
+    },
 }
 
 /// Instants per warm-started run of [`AnalyticModel::trajectory`]: fixed,
