@@ -28,7 +28,8 @@ pub struct Cli {
 /// Subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Run scenes and write their results into OUT/<scene file stem>/.
+    /// Run scenes and write their results into OUT/STEM/ (STEM: the scene
+    /// file's name without .ron).
     Run {
         /// Scene files (RON).
         #[arg(required = true)]
@@ -81,7 +82,8 @@ pub enum Command {
         engine: bool,
     },
     /// Run a scene with both models on the same samples and measure the
-    /// difference; writes OUT/<scene file stem>-compare/.
+    /// difference; writes OUT/STEM-compare/ (STEM: the scene file's name
+    /// without .ron).
     Compare {
         /// Scene file (RON).
         scene: PathBuf,
@@ -93,7 +95,7 @@ pub enum Command {
         json: bool,
     },
     /// Run one scene over a grid of values in parallel; writes
-    /// OUT/<scene file stem>-sweep/sweep.csv.
+    /// OUT/STEM-sweep/sweep.csv (STEM: the scene file's name without .ron).
     Sweep {
         /// Scene file (RON).
         scene: PathBuf,
