@@ -11,6 +11,10 @@ use benchdragon::path::Spiral;
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 
+/// The binary's allocator (see `Cargo.toml`), so that the benches time what `run` does.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 fn contest(c: &mut Criterion) {
     let path = Spiral::coil_in(0.55);
     let dragon = DragonSpec::contest();

@@ -12,6 +12,10 @@ use benchdragon::engine::{EngineModel, EngineSettings};
 use benchdragon::path::Spiral;
 use criterion::{criterion_group, criterion_main, Criterion};
 
+/// The binary's allocator (see `Cargo.toml`), so that the benches time what `run` does.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 fn engine_step(c: &mut Criterion) {
     let path = Spiral::coil_in(0.55);
     let dragon = DragonSpec::contest();

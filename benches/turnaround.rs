@@ -12,6 +12,10 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use std::time::Duration;
 
+/// The binary's allocator (see `Cargo.toml`), so that the benches time what `run` does.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 fn studies(c: &mut Criterion) {
     let dragon = DragonSpec::contest();
     let mut g = c.benchmark_group("turnaround");

@@ -2,6 +2,10 @@
 
 use std::process::ExitCode;
 
+/// mimalloc keeps freed pages for reuse; see `Cargo.toml`.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 fn main() -> ExitCode {
     match benchdragon::cli::run() {
         Ok(()) => ExitCode::SUCCESS,
