@@ -8,10 +8,15 @@
 //! Groups, each parameterised by board count:
 //! - `sample`: one analytic sample, chain solve and speeds, warm-started
 //!   from the state 1 s earlier (what `trajectory` does per instant);
-//! - `min_separation`: the sort-and-sweep broad phase over bounding circles
-//!   plus the separating-axis gap of every candidate pair, at one state;
-//! - `contact_interval`: one certified interval of the contact search
-//!   (`first_contact` over [0, 2] s: two frames and the pair hierarchy);
+//! - `min_separation`: the grid broad phase over bounding circles plus the
+//!   separating-axis gap of every candidate pair, at one state;
+//! - `contact_interval`: the contact search's first certified interval
+//!   (`first_contact` over [0, 2] s: two frames, the check at the start,
+//!   and every pair whose swept discs meet), before the shift symmetry
+//!   applies;
+//! - `contact_search_30s`: `first_contact` over [0, 30] s (15 intervals of
+//!   2 s): after the first, only the pairs of the first two boards are
+//!   certified, so the cost is mostly the 16 chain solves;
 //! - `engine_step`: one rapier step of the engine model (223 and 2,000),
 //!   default settings (120 Hz, 4 substeps), in the first 60 s of question 1.
 //!
@@ -25,6 +30,10 @@ use benchdragon::path::Spiral;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
+
+/// The binary's allocator (see `Cargo.toml`), so that the benches time what `run` does.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
 /// Board counts measured.
 const SIZES: [usize; 3] = [223, 2_000, 20_000];
@@ -85,6 +94,23 @@ fn analytic(c: &mut Criterion) {
         });
     }
     interval.finish();
+
+    let mut search = c.benchmark_group("contact_search_30s");
+    search.sample_size(10).measurement_time(Duration::from_secs(5));
+    for &n in &SIZES {
+        let d = dragon(n);
+        let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, 300.0);
+        let model = AnalyticModel::new(&path, &d, head);
+        let opts = ContactOptions {
+            t_start: 0.0,
+            t_end: 30.0,
+            ..ContactOptions::default()
+        };
+        search.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
+            b.iter(|| black_box(first_contact(&model, opts).expect("contact search")))
+        });
+    }
+    search.finish();
 }
 
 fn engine(c: &mut Criterion) {

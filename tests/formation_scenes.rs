@@ -2,11 +2,11 @@
 //! model over the scene's span with every chord equal to its spacing, and the
 //! engine model over its first 10 s close to the analytic model. "Close" is
 //! 1e-3 m where the path's curvature is continuous; where it jumps (the
-//! figure of eight's crossing, the serpentine's reversals, the S-turn's
-//! arcs) the engine's handle prediction, from the previous step's
-//! acceleration, lags and the error is measured at up to 2.2e-2 m with the
-//! full dragon at 120 Hz: a known limit of the engine model, stated in the
-//! README, that these bounds hold it to.
+//! figure of eight's meeting point, the serpentine's reversals, the
+//! S-turn's arcs) the engine's handle prediction, from the previous step's
+//! acceleration, lags and the error is measured at up to 5.5e-3 m with the
+//! full dragon at 120 Hz (the serpentine's 8 m half circles): a known limit
+//! of the engine model, stated in the README, that these bounds hold it to.
 
 use benchdragon::compare::compare_states;
 use benchdragon::run::{run_analytic, run_engine};
@@ -45,12 +45,12 @@ fn check(name: &str, engine_tol: f64) {
 
 #[test]
 fn the_circle_runs_in_both_models() {
-    check("formation_circle", 1e-3);
+    check("formation_circle", 1e-6);
 }
 
 #[test]
 fn the_figure_of_eight_runs_in_both_models() {
-    check("formation_figure_eight", 3e-2);
+    check("formation_figure_eight", 1e-3);
 }
 
 #[test]
