@@ -78,39 +78,25 @@ fn analytic(c: &mut Criterion) {
     }
     broad.finish();
 
-    let mut interval = c.benchmark_group("contact_interval");
-    interval.sample_size(10).measurement_time(Duration::from_secs(5));
-    for &n in &SIZES {
-        let d = dragon(n);
-        let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, 300.0);
-        let model = AnalyticModel::new(&path, &d, head);
-        let opts = ContactOptions {
-            t_start: 0.0,
-            t_end: 2.0,
-            ..ContactOptions::default()
-        };
-        interval.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
-            b.iter(|| black_box(first_contact(&model, opts).expect("contact search")))
-        });
+    // The search's first interval, and a search over 30 s.
+    for (name, t_end) in [("contact_interval", 2.0), ("contact_search_30s", 30.0)] {
+        let mut group = c.benchmark_group(name);
+        group.sample_size(10).measurement_time(Duration::from_secs(5));
+        for &n in &SIZES {
+            let d = dragon(n);
+            let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, 300.0);
+            let model = AnalyticModel::new(&path, &d, head);
+            let opts = ContactOptions {
+                t_start: 0.0,
+                t_end,
+                ..ContactOptions::default()
+            };
+            group.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
+                b.iter(|| black_box(first_contact(&model, opts).expect("contact search")))
+            });
+        }
+        group.finish();
     }
-    interval.finish();
-
-    let mut search = c.benchmark_group("contact_search_30s");
-    search.sample_size(10).measurement_time(Duration::from_secs(5));
-    for &n in &SIZES {
-        let d = dragon(n);
-        let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, 300.0);
-        let model = AnalyticModel::new(&path, &d, head);
-        let opts = ContactOptions {
-            t_start: 0.0,
-            t_end: 30.0,
-            ..ContactOptions::default()
-        };
-        search.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
-            b.iter(|| black_box(first_contact(&model, opts).expect("contact search")))
-        });
-    }
-    search.finish();
 }
 
 fn engine(c: &mut Criterion) {
