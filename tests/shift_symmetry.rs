@@ -5,8 +5,8 @@
 //! contest's spiral, on a figure of eight that the dragon crosses itself
 //! on (searched from many start times, some with the crossing already
 //! taken), on a dragon coiling out whose tail boards touch before the
-//! symmetry applies, on question 4's turnaround, and for dragons whose
-//! boards are not all alike.
+//! symmetry applies, on question 4's turnaround, for dragons whose boards
+//! are not all alike, and on 64 random spirals, dragons and start times.
 
 use benchdragon::analytic::{first_contact, AnalyticModel, ContactOptions, HeadIntegrator, HeadMotion};
 use benchdragon::dragon::{BoardSpec, DragonSpec};
@@ -100,7 +100,7 @@ fn a_contact_between_tail_boards_inside_the_window_is_not_skipped() {
     let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, 100.0);
     let model = AnalyticModel::new(&path, &dragon, head);
     for t0 in [2.5, 2.75] {
-        let r = both(&model, t0, t0 + 30.0);
+        let r = both(&model, t0, t0 + 60.0);
         let (t, pair, at_start) = r[0].expect("a contact");
         assert!(
             !at_start && pair == (41, 57) && (t - 2.991248716).abs() < 1e-8,
@@ -143,5 +143,41 @@ fn question_four_s_turnaround_has_no_contact_either_way() {
     let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head_motion(&scene));
     for t0 in [scene.times[0], -20.0, -5.0, 0.0] {
         assert_same(&format!("q4 from {t0} s"), both(&model, t0, scene.t_end));
+    }
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig {
+        cases: 64,
+        failure_persistence: None,
+        ..proptest::prelude::ProptestConfig::default()
+    })]
+
+    /// Random small dragons on random spirals, coiling in or out, from
+    /// random start times: the same first contact with and without the
+    /// symmetry (or none with both).
+    #[test]
+    fn random_spirals_give_the_same_contact_either_way(
+        outward in proptest::bool::ANY,
+        pitch in 0.35f64..0.60,
+        width in 0.28f64..0.40,
+        head_length in 2.2f64..3.6,
+        body_count in 8usize..60,
+        turns in 5.0f64..12.0,
+        t0 in 0.0f64..20.0,
+    ) {
+        let direction = if outward { SpiralDirection::Outward } else { SpiralDirection::Inward };
+        let path = Spiral::new(pitch, direction, 0.0, false);
+        let dragon = DragonSpec::standard(head_length, 2.20, 2.20, body_count, width, 0.275);
+        let theta = 2.0 * std::f64::consts::PI * turns;
+        let q0 = path.q_of_theta(theta);
+        // Coiling in, stop 10 s before the centre.
+        let t_end = if outward { t0 + 60.0 } else { (path.arc_length_from_centre(theta) - 10.0).min(t0 + 60.0) };
+        proptest::prop_assume!(t_end > t0);
+        let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, t_end);
+        let model = AnalyticModel::new(&path, &dragon, head);
+        // A dragon that does not fit behind its start is not this test's case.
+        proptest::prop_assume!(model.state(t0).is_ok());
+        assert_same(&format!("{direction:?} pitch {pitch} width {width} from {t0} s"), both(&model, t0, t_end));
     }
 }
