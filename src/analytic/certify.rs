@@ -39,20 +39,55 @@ const TURN_ALLOWANCE: f64 = 0.5;
 /// next interval (the rest is margin for the rates' change).
 const PREDICT: f64 = 0.9;
 
+/// Slack (m) on a board's travel against its speed bound, for round-off in
+/// positions solved to about 1e-12 m.
+const TRAVEL_SLACK: Meter = 1e-9;
+
 /// The disc that holds board `k` throughout [f0.t, f1.t]: centred midway
 /// between its centres at the ends, with its bounding radius plus half the
 /// distance its centre can travel. Every point c(t) with |c'| ≤ V satisfies
 /// |c(t) − c₀| + |c(t) − c₁| ≤ V·h, an ellipse whose points lie within V·h/2
 /// of its centre; V is [`SAFETY`] × the larger end speed.
-pub(super) fn swept_disc(f0: &Frame, f1: &Frame, k: usize) -> Disc {
+///
+/// `None` when the ends show that the bound does not hold: a speed that is
+/// not finite, or a centre that moved farther between the ends than V·h (a
+/// handle that jumped, or a speed that peaks inside the interval). The
+/// interval must then shrink; the pair tests are not to be trusted on it.
+pub(super) fn swept_disc(f0: &Frame, f1: &Frame, k: usize) -> Option<Disc> {
     let (b0, b1) = (&f0.boards[k], &f1.boards[k]);
     let h = f1.t - f0.t;
     let (c0, c1) = (b0.pose.centre, b1.pose.centre);
-    Disc {
+    let reach = SAFETY * b0.speed.max(b1.speed) * h + TRAVEL_SLACK;
+    let bounded = b0.speed.is_finite() && b1.speed.is_finite() && (c1 - c0).norm() <= reach;
+    let disc = Disc {
         x: 0.5 * (c0.x + c1.x),
         y: 0.5 * (c0.y + c1.y),
-        r: b0.radius.max(b1.radius) + 0.5 * SAFETY * b0.speed.max(b1.speed) * h,
-    }
+        r: b0.radius.max(b1.radius) + 0.5 * reach,
+    };
+    (bounded && disc.x.is_finite() && disc.y.is_finite() && disc.r.is_finite()).then_some(disc)
+}
+
+/// Whether every handle's advance along the path from `f0` to `f1` is what
+/// speeds within [`SAFETY`] of those at the ends allow: at most
+/// SAFETY·max|v|·h, and at least min(v)·h/SAFETY when both are positive. A
+/// handle that jumps (its chord became tangent to the path and the first
+/// root behind moved away), or a speed that peaks inside the interval,
+/// fails; the interval must then shrink, and a jump that remains at the
+/// time accuracy stops the search.
+pub(super) fn advances_bounded(f0: &Frame, f1: &Frame) -> bool {
+    let (s0, s1) = (&f0.state, &f1.state);
+    let h = f1.t - f0.t;
+    (0..s0.len().min(s1.len())).all(|i| {
+        let (v0, v1) = (s0.speed[i], s1.speed[i]);
+        let advance = s1.s[i] - s0.s[i];
+        let most = SAFETY * v0.abs().max(v1.abs()) * h + TRAVEL_SLACK;
+        let least = if v0 > 0.0 && v1 > 0.0 {
+            v0.min(v1) * h / SAFETY - TRAVEL_SLACK
+        } else {
+            -most
+        };
+        advance.abs() <= most && advance >= least
+    })
 }
 
 /// Circle separation of boards a and b (m) and the bound of its rate (m/s).
@@ -192,5 +227,78 @@ pub(super) fn certify(f0: &Frame, f1: &Frame, a: usize, b: usize) -> PairOutcome
             gap: best.0,
             rate: best.1,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::chain::BoardTwist;
+    use nalgebra::Point2;
+
+    /// A frame at `t` holding one board centred at (x, 0), moving at `speed`.
+    fn frame(t: f64, x: f64, speed: f64) -> Frame {
+        let pose = BoardPose {
+            centre: Point2::new(x, 0.0),
+            axis: Vector2::new(1.0, 0.0),
+            half_length: 1.1,
+            half_width: 0.15,
+        };
+        let mut f = Frame::default();
+        f.t = t;
+        f.boards.push(Board {
+            pose,
+            twist: BoardTwist {
+                centre: pose.centre,
+                velocity: Vector2::new(speed, 0.0),
+                omega: 0.0,
+            },
+            radius: pose.bounding_radius(),
+            speed: speed.abs(),
+            turn: 0.0,
+        });
+        f
+    }
+
+    #[test]
+    fn the_swept_disc_holds_the_board_at_both_ends() {
+        let (f0, f1) = (frame(0.0, 0.0, 1.0), frame(2.0, 2.0, 1.0));
+        let d = swept_disc(&f0, &f1, 0).expect("bounded");
+        for f in [&f0, &f1] {
+            let c = f.boards[0].pose.centre;
+            assert!((c.x - d.x).hypot(c.y - d.y) + f.boards[0].radius <= d.r);
+        }
+    }
+
+    #[test]
+    fn a_speed_that_is_not_finite_or_a_jump_leaves_the_interval_unbounded() {
+        let f0 = frame(0.0, 0.0, 1.0);
+        assert!(swept_disc(&f0, &frame(2.0, 2.0, f64::INFINITY), 0).is_none());
+        assert!(swept_disc(&f0, &frame(2.0, 2.0, f64::NAN), 0).is_none());
+        // 3 m in 2 s at 1 m/s: more than 1.25 × 1 m/s × 2 s.
+        assert!(swept_disc(&f0, &frame(2.0, 3.0, 1.0), 0).is_none());
+    }
+
+    #[test]
+    fn an_advance_beyond_what_the_speeds_allow_is_refused() {
+        let state = |t: f64, s: f64, v: f64| crate::chain::ChainState {
+            t,
+            q: vec![s],
+            s: vec![s],
+            position: vec![Point2::new(s, 0.0)],
+            tangent: vec![Vector2::new(1.0, 0.0)],
+            speed: vec![v],
+        };
+        let with = |t: f64, s: f64, v: f64| {
+            let mut f = Frame::default();
+            f.t = t;
+            f.state = state(t, s, v);
+            f
+        };
+        let f0 = with(0.0, 0.0, 1.0);
+        assert!(advances_bounded(&f0, &with(2.0, 2.0, 1.0)));
+        assert!(!advances_bounded(&f0, &with(2.0, 2.6, 1.0)), "too far");
+        assert!(!advances_bounded(&f0, &with(2.0, 1.5, 1.0)), "too short");
+        assert!(advances_bounded(&f0, &with(2.0, 1.0, -1.0)), "turning back is allowed");
     }
 }

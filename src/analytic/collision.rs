@@ -14,7 +14,7 @@
 //! other pair is apart has its root found by Brent's method to `time_tol`.
 
 use super::broad_phase::{Disc, DiscGrid};
-use super::certify::{certify, swept_disc, PairOutcome};
+use super::certify::{advances_bounded, certify, swept_disc, PairOutcome};
 use super::frame::Frame;
 use super::shift::{moving_forward, ShiftSymmetry};
 use super::{AnalyticModel, ModelError};
@@ -101,6 +101,10 @@ enum Interval {
     },
     /// Shrink the interval to at most this (s).
     Shrink(Second),
+    /// The handles' motion at the interval's ends does not bound their
+    /// motion inside ([`advances_bounded`], [`swept_disc`]): shrink, and give
+    /// up at the time accuracy.
+    Unbounded,
 }
 
 /// Pairs (a, b) with b below this share of the boards are resolved by
@@ -176,10 +180,14 @@ impl Tally {
 fn certify_all(f0: &Frame, f1: &Frame, set: PairSet<'_>, grid: &mut DiscGrid) -> Interval {
     let n = f0.boards.len();
     let cheap = n / CHEAP_SHARE;
-    let discs = (0..n).map(|k| swept_disc(f0, f1, k));
+    if !advances_bounded(f0, f1) {
+        return Interval::Unbounded;
+    }
+    let Some(discs) = (0..n).map(|k| swept_disc(f0, f1, k)).collect::<Option<Vec<Disc>>>() else {
+        return Interval::Unbounded;
+    };
     let tally = match set {
         PairSet::Direct(sym) if sym.direct_count() <= DIRECT_PER_BOARD * n => {
-            let discs: Vec<Disc> = discs.collect();
             let mut tally = Tally::new();
             for b in 2..n {
                 sym.direct_fronts(b, |a| {
@@ -191,7 +199,7 @@ fn certify_all(f0: &Frame, f1: &Frame, set: PairSet<'_>, grid: &mut DiscGrid) ->
             tally
         }
         _ => {
-            grid.rebuild(discs, 0.0);
+            grid.rebuild(discs.iter().copied(), 0.0);
             let grid = &*grid;
             // Boards a in one chunk against their partners.
             let chunk = |c: usize| {
@@ -314,6 +322,14 @@ fn earliest_root(
     let mut best: Option<Root> = None;
     let mut scratch = ChainState::default();
     for &(a, b) in pairs {
+        // Already touching at the start of the bracket (a pair accepted
+        // while grazing, to the time accuracy): the contact is there.
+        if pair_gap_at(model, t_lo, a, b, warm, &mut scratch)? <= 0.0 {
+            if best.is_none_or(|(bt, _)| t_lo < bt) {
+                best = Some((t_lo, (a, b)));
+            }
+            continue;
+        }
         let mut err = None;
         let root = brent(
             |t| match pair_gap_at(model, t, a, b, warm, &mut scratch) {
@@ -412,6 +428,12 @@ pub fn first_contact(model: &AnalyticModel<'_>, opts: ContactOptions) -> Result<
                         }
                         PairsResult::Unresolved => h *= 0.5,
                     }
+                }
+                Interval::Unbounded => {
+                    if h <= opts.time_tol {
+                        return Err(ModelError::SearchStalled { t, steps });
+                    }
+                    h = (0.5 * h).max(0.5 * opts.time_tol);
                 }
                 Interval::Shrink(to) => {
                     if h <= opts.time_tol {

@@ -79,11 +79,13 @@ impl ShiftSymmetry {
     }
 }
 
-/// Whether every handle moves forward from `s0` to `s1`: positive speeds at
-/// both instants and a larger path parameter at the later one.
+/// Whether every handle moves forward from `s0` to `s1`: positive, finite
+/// speeds at both instants and a larger path parameter at the later one.
+/// (That the handles move continuously in between, the other half of the
+/// argument, is checked for every interval by [`super::certify::swept_disc`].)
 pub(super) fn moving_forward(s0: &ChainState, s1: &ChainState) -> bool {
     s0.len() == s1.len()
-        && s0.speed.iter().chain(&s1.speed).all(|&v| v > 0.0)
+        && s0.speed.iter().chain(&s1.speed).all(|&v| v > 0.0 && v.is_finite())
         && s0.q.iter().zip(&s1.q).all(|(q0, q1)| q1 > q0)
 }
 
