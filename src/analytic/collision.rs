@@ -12,6 +12,10 @@
 //! no contact window is skipped, however short, and no fixed time grid is
 //! used. A pair that overlaps at the end of an interval on which every
 //! other pair is apart has its root found by Brent's method to `time_tol`.
+//!
+//! Once every board has moved up to where the board ahead of it started,
+//! only the pairs [`super::shift`] calls direct are certified: for the
+//! contest's dragon, those of the head and of body 1.
 
 use super::broad_phase::{Disc, DiscGrid};
 use super::certify::{advances_bounded, certify, swept_disc, PairOutcome};
