@@ -30,7 +30,12 @@ pub(crate) struct Disc {
 impl Disc {
     /// Whether the two discs overlap (touching counts as apart).
     pub fn meets(&self, other: &Disc) -> bool {
-        let reach = self.r + other.r;
+        self.within(other, 0.0)
+    }
+
+    /// Whether the two discs come closer than `margin` (m).
+    fn within(&self, other: &Disc, margin: Meter) -> bool {
+        let reach = self.r + other.r + margin;
         let (ex, ey) = (other.x - self.x, other.y - self.y);
         ex * ex + ey * ey < reach * reach
     }
@@ -98,10 +103,7 @@ impl DiscGrid {
                 if b < a + skip {
                     continue;
                 }
-                let db = &self.discs[b];
-                let reach = da.r + db.r + self.margin;
-                let (ex, ey) = (db.x - da.x, db.y - da.y);
-                if ex * ex + ey * ey < reach * reach {
+                if da.within(&self.discs[b], self.margin) {
                     f(b);
                 }
             }

@@ -369,7 +369,9 @@ pub fn first_contact(model: &AnalyticModel<'_>, opts: ContactOptions) -> Result<
     let mut guess = ChainState::default();
     let mut t = opts.t_start;
     cur.build(model, t, None)?;
-    if let Some((_, boards)) = cur.min_gap(&mut grid).filter(|m| m.0 <= 0.0) {
+    // A margin of a micrometre keeps circles that just touch.
+    let start_poses: Vec<BoardPose> = cur.boards.iter().map(|b| b.pose).collect();
+    if let Some((_, boards)) = smallest_gap(&start_poses, 1e-6, &mut grid).filter(|m| m.0 <= 0.0) {
         return Ok(Some(Contact {
             time: t,
             boards,
@@ -464,13 +466,10 @@ pub fn first_contact(model: &AnalyticModel<'_>, opts: ContactOptions) -> Result<
     Err(ModelError::SearchStalled { t, steps })
 }
 
-/// Smallest gap (m) over the non-neighbour pairs whose bounding circles come
-/// within `margin` (m) at the state given, or `None` if no pair does.
-pub fn min_separation(model: &AnalyticModel<'_>, st: &ChainState, margin: Meter) -> Option<PairGap> {
-    let poses: Vec<BoardPose> = (0..st.len().saturating_sub(1))
-        .map(|k| st.board(model.dragon, k))
-        .collect();
-    let mut grid = DiscGrid::default();
+/// Smallest separating-axis gap (m) over the non-neighbour pairs whose
+/// bounding circles come within `margin` (m), and the pair (the first in
+/// order on a tie); `None` if no pair comes that close. `grid` is scratch.
+fn smallest_gap(poses: &[BoardPose], margin: Meter, grid: &mut DiscGrid) -> Option<(Meter, (usize, usize))> {
     grid.rebuild(
         poses.iter().map(|p| Disc {
             x: p.centre.x,
@@ -483,10 +482,15 @@ pub fn min_separation(model: &AnalyticModel<'_>, st: &ChainState, margin: Meter)
     grid.pairs(2, &mut pairs);
     pairs
         .iter()
-        .map(|&(a, b)| PairGap {
-            t: st.t,
-            gap: sat_gap(&poses[a], &poses[b]),
-            boards: (a, b),
-        })
-        .min_by(|x, y| x.gap.total_cmp(&y.gap))
+        .map(|&(a, b)| (sat_gap(&poses[a], &poses[b]), (a, b)))
+        .min_by(|x, y| x.0.total_cmp(&y.0))
+}
+
+/// Smallest gap (m) over the non-neighbour pairs whose bounding circles come
+/// within `margin` (m) at the state given, or `None` if no pair does.
+pub fn min_separation(model: &AnalyticModel<'_>, st: &ChainState, margin: Meter) -> Option<PairGap> {
+    let poses: Vec<BoardPose> = (0..st.len().saturating_sub(1))
+        .map(|k| st.board(model.dragon, k))
+        .collect();
+    smallest_gap(&poses, margin, &mut DiscGrid::default()).map(|(gap, boards)| PairGap { t: st.t, gap, boards })
 }

@@ -2,10 +2,9 @@
 //! each board's rectangle, rigid motion and bounding disc, kept together so
 //! that the pair tests read them without recomputing.
 
-use super::broad_phase::{Disc, DiscGrid};
 use super::{AnalyticModel, ModelError};
 use crate::chain::{board_twists, BoardTwist, ChainState};
-use crate::dragon::{sat_gap, BoardPose};
+use crate::dragon::BoardPose;
 use crate::units::{Meter, Second};
 
 /// One board at one instant: its rectangle and rigid motion.
@@ -80,30 +79,5 @@ impl Frame {
                 turn: speed * tw.omega.abs(),
             }
         }));
-    }
-
-    /// Smallest SAT gap (m) among non-neighbour pairs whose bounding circles
-    /// touch or overlap, and the pair; `None` if no circles come that close
-    /// (every pair is then apart). `grid` is scratch space.
-    pub fn min_gap(&self, grid: &mut DiscGrid) -> Option<(Meter, (usize, usize))> {
-        // A margin of a micrometre keeps circles that just touch.
-        grid.rebuild(
-            self.boards.iter().map(|b| Disc {
-                x: b.pose.centre.x,
-                y: b.pose.centre.y,
-                r: b.radius,
-            }),
-            1e-6,
-        );
-        let mut best: Option<(Meter, (usize, usize))> = None;
-        for a in 0..self.boards.len() {
-            grid.for_each_partner(a, 2, |b| {
-                let g = sat_gap(&self.boards[a].pose, &self.boards[b].pose);
-                if best.is_none_or(|(bg, bp)| g < bg || (g == bg && (a, b) < bp)) {
-                    best = Some((g, (a, b)));
-                }
-            });
-        }
-        best
     }
 }
