@@ -1,21 +1,99 @@
-//! Writes a report's files into `OUT/<scene stem>/`, all or nothing: the
-//! files are written into a temporary folder inside `OUT`, which is renamed
-//! into place only when every file is complete.
+//! Writes reports into `OUT/<name>/`, all or nothing, and touches nothing
+//! outside those folders.
+//!
+//! - **Names first.** Every folder and file name is checked ([`check_name`])
+//!   before any file operation: not empty, not `.` or `..`, no leading `.`
+//!   (the tool's own temporary folders start with one), no `/`, `\` or NUL,
+//!   at most [`MAX_NAME_BYTES`] bytes (so that the temporary names built
+//!   from it fit the file system's 255).
+//! - **One swap per folder.** A report is written into the temporary folder
+//!   `OUT/.<name>.partial-XXXXXX`, which then trades places with the old
+//!   `OUT/<name>/` in one step (`renameat2(RENAME_EXCHANGE)` on Linux). Where
+//!   that is not available the old folder is first renamed aside to
+//!   `OUT/.<name>.old-XXXXXX`, the new one renamed in, the old removed. A run
+//!   killed at any moment leaves `OUT/<name>/` old and whole or new and
+//!   whole; what it leaves behind are hidden `.<name>.partial-*` or
+//!   `.<name>.old-*` folders, removed by the next run that writes `<name>`
+//!   (if it finds the old folder renamed aside and none in place, it puts the
+//!   old one back first).
+//! - **Only what the tool wrote is replaced.** An existing `OUT/<name>` that
+//!   is not a real folder of regular files (a symlink, a file, a folder with
+//!   subfolders) is refused, not replaced.
+//! - **Several reports together.** [`write_reports`] writes every folder's
+//!   temporary copy first and swaps them in only when all are complete; a
+//!   failure before that leaves every old folder as it was.
+//! - **Runs take turns.** A run holds an advisory lock (`flock`) on
+//!   `OUT/.benchdragon.lock` while it writes; another run into the same
+//!   `OUT` waits for it (up to [`LOCK_WAIT`]), then says which folder is
+//!   held. The lock file is left in place (removing it would race).
+//!
+//! Test hook: with the environment variable
+//! `BENCHDRAGON_TEST_PAUSE_BEFORE_SWAP_MS` set to a number of milliseconds,
+//! the writer sleeps that long once every temporary folder is complete and
+//! again after each swap, before the old folder is removed, so that a test
+//! can kill the process there (`tests/issue_010_files.rs`). It changes no
+//! output.
 
 use super::{contact_workbook, summary_json, trajectory_csv, trajectory_workbook, Report};
 use crate::scene::Labels;
 use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+/// Longest output folder or file name (bytes): 255, the usual file-system
+/// limit, less room for the temporary folder's `.` + `.partial-XXXXXX`.
+pub const MAX_NAME_BYTES: usize = 200;
+
+/// How long a run waits for another run writing into the same `OUT`.
+pub const LOCK_WAIT: Duration = Duration::from_secs(60);
+
+/// The lock file each run holds in `OUT` while it writes.
+pub const LOCK_FILE: &str = ".benchdragon.lock";
 
 /// Why the output could not be written.
 #[derive(Debug, thiserror::Error)]
 pub enum OutputError {
     /// A file-system operation failed.
-    #[error("{path}: {source}")]
+    #[error("{}: {error}", path.display())]
     Io {
         /// The path involved.
         path: PathBuf,
-        /// The reason.
-        source: std::io::Error,
+        /// The reason (part of this message, so not a separate source).
+        error: std::io::Error,
+    },
+    /// A folder or file name the tool will not create.
+    #[error("output name {name:?}: {why}")]
+    BadName {
+        /// The name.
+        name: String,
+        /// What is wrong with it.
+        why: String,
+    },
+    /// Something in the way that the tool did not write.
+    #[error("{}: {why}; not replaced", path.display())]
+    NotOurs {
+        /// What is in the way.
+        path: PathBuf,
+        /// What it is.
+        why: String,
+    },
+    /// The output folder is a file, or is missing where it must exist.
+    #[error("{}: {why}", path.display())]
+    NotAFolder {
+        /// The path.
+        path: PathBuf,
+        /// What it is instead.
+        why: String,
+    },
+    /// Another run holds the output folder.
+    #[error(
+        "{}: another benchdragon run is writing into this folder (it holds {LOCK_FILE}) and did not finish \
+         within {} s; try again when it has finished",
+        path.display(),
+        LOCK_WAIT.as_secs()
+    )]
+    Locked {
+        /// The output folder.
+        path: PathBuf,
     },
     /// The CSV writer failed.
     #[error("trajectory.csv: {0}")]
@@ -25,10 +103,10 @@ pub enum OutputError {
     Xlsx(#[from] rust_xlsxwriter::XlsxError),
 }
 
-fn io(path: &Path) -> impl FnOnce(std::io::Error) -> OutputError + '_ {
-    move |source| OutputError::Io {
+pub(super) fn io(path: &Path) -> impl FnOnce(std::io::Error) -> OutputError + '_ {
+    move |error| OutputError::Io {
         path: path.to_path_buf(),
-        source,
+        error,
     }
 }
 
@@ -52,57 +130,426 @@ pub fn report_files(report: &Report, labels: Labels) -> Result<Vec<(String, Vec<
     Ok(files)
 }
 
-/// Writes one file all or nothing: into a temporary file beside it, then
-/// renamed over `path`.
-pub fn write_file_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
-    use std::io::Write as _;
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
+/// Checks that `name` can be an output folder or file name of its own:
+/// see the module doc. Costs nothing; call it before any work.
+pub fn check_name(name: &str) -> Result<(), OutputError> {
+    let why = if name.is_empty() {
+        Some("is empty".to_string())
+    } else if name == "." || name == ".." {
+        Some("is `.` or `..`, which name the folder itself or its parent".to_string())
+    } else if name.starts_with('.') {
+        Some("starts with `.`: hidden names are kept for the tool's temporary folders".to_string())
+    } else if name.contains(['/', '\\']) {
+        Some("contains a path separator (`/` or `\\`)".to_string())
+    } else if name.contains('\0') {
+        Some("contains a NUL character".to_string())
+    } else if name.len() > MAX_NAME_BYTES {
+        Some(format!(
+            "is {} bytes long; at most {MAX_NAME_BYTES} (file systems allow 255, and the temporary \
+             folder adds to it)",
+            name.len()
+        ))
+    } else {
+        None
     };
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".benchdragon-partial-")
-        .tempfile_in(dir)
-        .map_err(io(path))?;
-    tmp.write_all(bytes).map_err(io(path))?;
-    // A temporary file is private (0600); the result is an ordinary file.
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt as _;
-        tmp.as_file()
-            .set_permissions(std::fs::Permissions::from_mode(0o644))
-            .map_err(io(path))?;
+    match why {
+        Some(why) => Err(OutputError::BadName {
+            name: name.to_string(),
+            why,
+        }),
+        None => Ok(()),
     }
-    tmp.persist(path).map_err(|e| OutputError::Io {
-        path: path.to_path_buf(),
-        source: e.error,
-    })?;
+}
+
+/// Checks that `out` is a folder or can be made one (it is not a file, and
+/// nothing on the way to it is a file). Costs a few `stat`s; call it before
+/// any work.
+pub fn check_out_folder(out: &Path) -> Result<(), OutputError> {
+    let mut p = Some(out);
+    while let Some(dir) = p {
+        if dir.as_os_str().is_empty() {
+            break;
+        }
+        match std::fs::metadata(dir) {
+            Ok(m) if m.is_dir() => return Ok(()),
+            Ok(_) => {
+                return Err(OutputError::NotAFolder {
+                    path: dir.to_path_buf(),
+                    why: if dir == out {
+                        "is a file, not a folder; give --out a folder (it is made if missing)".to_string()
+                    } else {
+                        format!("is a file, so the output folder {} cannot be made", out.display())
+                    },
+                })
+            }
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => p = dir.parent(),
+            Err(e) => return Err(io(dir)(e)),
+        }
+    }
     Ok(())
 }
 
 /// Writes `files` as the folder `out/<name>`, replacing an older one.
 /// Returns the folder.
 pub fn write_report(out: &Path, name: &str, files: &[(String, Vec<u8>)]) -> Result<PathBuf, OutputError> {
+    let mut dirs = write_reports(out, &[(name.to_string(), files.to_vec())])?;
+    Ok(dirs.remove(0))
+}
+
+/// One report folder: its name and its files as (name, bytes).
+pub type ReportFolder = (String, Vec<(String, Vec<u8>)>);
+
+/// Writes every report as the folder `out/<name>`, replacing older ones:
+/// all temporary folders first, then the swaps (see the module doc).
+/// Returns the folders in order.
+pub fn write_reports(out: &Path, reports: &[ReportFolder]) -> Result<Vec<PathBuf>, OutputError> {
+    for (i, (name, files)) in reports.iter().enumerate() {
+        check_name(name)?;
+        if reports[..i].iter().any(|(n, _)| n == name) {
+            return Err(OutputError::BadName {
+                name: name.clone(),
+                why: "two reports would be written to the same folder".into(),
+            });
+        }
+        for (i, (file, _)) in files.iter().enumerate() {
+            check_name(file)?;
+            if files[..i].iter().any(|(f, _)| f == file) {
+                return Err(OutputError::BadName {
+                    name: file.clone(),
+                    why: format!("two files of {name} have this name"),
+                });
+            }
+        }
+    }
+    check_out_folder(out)?;
     std::fs::create_dir_all(out).map_err(io(out))?;
-    let tmp = tempfile::Builder::new()
-        .prefix(&format!(".{name}.partial-"))
-        .tempdir_in(out)
-        .map_err(io(out))?;
-    for (file, bytes) in files {
-        let p = tmp.path().join(file);
-        std::fs::write(&p, bytes).map_err(io(&p))?;
+    let _lock = lock(out)?;
+    for (name, _) in reports {
+        recover(out, name)?;
+        check_replaceable(&out.join(name))?;
+    }
+    // Every temporary folder complete before any swap; a failure drops
+    // (and so removes) them all.
+    let mut partials = Vec::with_capacity(reports.len());
+    for (name, files) in reports {
+        let tmp = tempfile::Builder::new()
+            .prefix(&format!(".{name}.partial-"))
+            .tempdir_in(out)
+            .map_err(io(out))?;
+        // tempfile makes the folder private (0700); the result is an ordinary folder.
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt as _;
+            std::fs::set_permissions(tmp.path(), std::fs::Permissions::from_mode(0o755)).map_err(io(tmp.path()))?;
+        }
+        for (file, bytes) in files {
+            let p = tmp.path().join(file);
+            std::fs::write(&p, bytes).map_err(io(&p))?;
+        }
+        partials.push(tmp);
+    }
+    test_pause();
+    let mut dirs = Vec::with_capacity(reports.len());
+    for ((name, _), tmp) in reports.iter().zip(partials) {
+        let dest = out.join(name);
+        swap_in(out, name, tmp, &dest, true)?;
+        dirs.push(dest);
+    }
+    Ok(dirs)
+}
+
+/// Sleeps for `BENCHDRAGON_TEST_PAUSE_BEFORE_SWAP_MS` (the module doc's
+/// test hook), if set.
+fn test_pause() {
+    if let Some(ms) = std::env::var("BENCHDRAGON_TEST_PAUSE_BEFORE_SWAP_MS")
+        .ok()
+        .and_then(|v| v.parse::<u64>().ok())
+    {
+        std::thread::sleep(Duration::from_millis(ms.min(60_000)));
+    }
+}
+
+/// Puts the complete folder `tmp` at `dest`, in one step where the file
+/// system can (and `try_exchange`: false only in tests of the fallback),
+/// and removes what was there.
+fn swap_in(out: &Path, name: &str, tmp: tempfile::TempDir, dest: &Path, try_exchange: bool) -> Result<(), OutputError> {
+    let exists = dest.symlink_metadata().is_ok();
+    if exists && try_exchange && exchange(tmp.path(), dest).map_err(io(dest))? {
+        test_pause();
+        // `tmp` now holds the old folder; dropping it removes it.
+        return tmp.close().map_err(io(dest));
+    }
+    let new = tmp.keep();
+    let aside = if exists {
+        // An empty folder of a fresh name to rename the old one over.
+        let aside = tempfile::Builder::new()
+            .prefix(&format!(".{name}.old-"))
+            .tempdir_in(out)
+            .map_err(io(out))?
+            .keep();
+        std::fs::rename(dest, &aside).map_err(io(dest))?;
+        test_pause();
+        Some(aside)
+    } else {
+        None
+    };
+    std::fs::rename(&new, dest).map_err(io(dest))?;
+    if let Some(old) = aside {
+        test_pause();
+        std::fs::remove_dir_all(&old).map_err(io(&old))?;
+    }
+    Ok(())
+}
+
+/// Swaps `a` and `dest` in one step; `Ok(false)` where the system or the
+/// file system cannot.
+#[cfg(any(target_os = "linux", target_os = "android", target_os = "macos", target_os = "ios"))]
+fn exchange(a: &Path, dest: &Path) -> std::io::Result<bool> {
+    use rustix::fs::{renameat_with, RenameFlags, CWD};
+    match renameat_with(CWD, a, CWD, dest, RenameFlags::EXCHANGE) {
+        Ok(()) => Ok(true),
+        Err(e)
+            if [
+                rustix::io::Errno::INVAL,
+                rustix::io::Errno::NOSYS,
+                rustix::io::Errno::NOTSUP,
+            ]
+            .contains(&e) =>
+        {
+            Ok(false)
+        }
+        Err(e) => Err(e.into()),
+    }
+}
+
+/// Swaps `a` and `dest` in one step; `Ok(false)` where the system or the
+/// file system cannot.
+#[cfg(not(any(target_os = "linux", target_os = "android", target_os = "macos", target_os = "ios")))]
+fn exchange(_a: &Path, _dest: &Path) -> std::io::Result<bool> {
+    Ok(false)
+}
+
+/// An existing `dest` must be a real folder holding only regular files
+/// (what this tool writes); anything else is refused.
+fn check_replaceable(dest: &Path) -> Result<(), OutputError> {
+    let meta = match dest.symlink_metadata() {
+        Ok(m) => m,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
+        Err(e) => return Err(io(dest)(e)),
+    };
+    let not_ours = |path: &Path, why: &str| OutputError::NotOurs {
+        path: path.to_path_buf(),
+        why: why.to_string(),
+    };
+    if !meta.is_dir() {
+        return Err(not_ours(dest, &format!("is {}, not an output folder", kind(&meta))));
+    }
+    for entry in std::fs::read_dir(dest).map_err(io(dest))? {
+        let entry = entry.map_err(io(dest))?;
+        let m = entry.path().symlink_metadata().map_err(io(&entry.path()))?;
+        if !m.is_file() {
+            return Err(not_ours(
+                &entry.path(),
+                &format!(
+                    "is {}; an output folder holds only regular files, so {} was not written by this tool",
+                    kind(&m),
+                    dest.display()
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// What a non-regular file is, for messages.
+pub(super) fn kind(m: &std::fs::Metadata) -> &'static str {
+    let t = m.file_type();
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt as _;
+        if t.is_fifo() {
+            return "a FIFO";
+        }
+        if t.is_char_device() || t.is_block_device() {
+            return "a device";
+        }
+        if t.is_socket() {
+            return "a socket";
+        }
+    }
+    if t.is_symlink() {
+        "a symbolic link"
+    } else if t.is_dir() {
+        "a folder"
+    } else if t.is_file() {
+        "a regular file"
+    } else {
+        "not a regular file"
+    }
+}
+
+/// Cleans up after a killed run that wrote `<name>`: removes its
+/// temporary folders `.<name>.partial-*`; an old folder renamed aside
+/// (`.<name>.old-*`) is put back if `<name>` is missing, else removed.
+/// Runs under the lock, so no live run owns them.
+fn recover(out: &Path, name: &str) -> Result<(), OutputError> {
+    let mut partial = Vec::new();
+    let mut old = Vec::new();
+    for entry in std::fs::read_dir(out).map_err(io(out))? {
+        let entry = entry.map_err(io(out))?;
+        let file = entry.file_name();
+        let Some(file) = file.to_str() else { continue };
+        let Some(rest) = file.strip_prefix('.').and_then(|f| f.strip_prefix(name)) else {
+            continue;
+        };
+        let list = if rest.strip_prefix(".partial-").is_some_and(is_suffix) {
+            &mut partial
+        } else if rest.strip_prefix(".old-").is_some_and(is_suffix) {
+            &mut old
+        } else {
+            continue;
+        };
+        // Only real folders; never follow a link.
+        if entry.path().symlink_metadata().is_ok_and(|m| m.is_dir()) {
+            list.push(entry.path());
+        }
     }
     let dest = out.join(name);
-    if dest.exists() {
-        std::fs::remove_dir_all(&dest).map_err(io(&dest))?;
-    }
-    let kept = tmp.keep();
-    std::fs::rename(&kept, &dest).map_err(|source| {
-        let _ = std::fs::remove_dir_all(&kept);
-        OutputError::Io {
-            path: dest.clone(),
-            source,
+    for o in old {
+        if dest.symlink_metadata().is_err() {
+            std::fs::rename(&o, &dest).map_err(io(&o))?;
+        } else {
+            std::fs::remove_dir_all(&o).map_err(io(&o))?;
         }
-    })?;
-    Ok(dest)
+    }
+    for p in partial {
+        std::fs::remove_dir_all(&p).map_err(io(&p))?;
+    }
+    Ok(())
+}
+
+/// The random part tempfile appends: 6 ASCII letters or digits.
+fn is_suffix(s: &str) -> bool {
+    s.len() == 6 && s.bytes().all(|b| b.is_ascii_alphanumeric())
+}
+
+/// The advisory lock on `out`, held until dropped.
+#[cfg(unix)]
+fn lock(out: &Path) -> Result<std::fs::File, OutputError> {
+    use rustix::fs::{flock, FlockOperation};
+    use std::os::unix::fs::OpenOptionsExt as _;
+    let path = out.join(LOCK_FILE);
+    let file = std::fs::OpenOptions::new()
+        .create(true)
+        .truncate(false)
+        .write(true)
+        .custom_flags(rustix::fs::OFlags::NOFOLLOW.bits() as i32)
+        .open(&path)
+        .map_err(io(&path))?;
+    let until = std::time::Instant::now() + LOCK_WAIT;
+    loop {
+        match flock(&file, FlockOperation::NonBlockingLockExclusive) {
+            Ok(()) => return Ok(file),
+            Err(rustix::io::Errno::WOULDBLOCK) if std::time::Instant::now() < until => {
+                std::thread::sleep(Duration::from_millis(20));
+            }
+            Err(rustix::io::Errno::WOULDBLOCK) => {
+                return Err(OutputError::Locked {
+                    path: out.to_path_buf(),
+                })
+            }
+            Err(e) => return Err(io(&path)(e.into())),
+        }
+    }
+}
+
+/// No advisory lock where `flock` is missing: runs into one folder must not
+/// overlap there.
+#[cfg(not(unix))]
+fn lock(_out: &Path) -> Result<(), OutputError> {
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn files(tag: &str) -> Vec<(String, Vec<u8>)> {
+        vec![
+            ("a.txt".into(), tag.as_bytes().to_vec()),
+            ("b.txt".into(), b"b".to_vec()),
+        ]
+    }
+
+    #[test]
+    fn names_that_leave_the_folder_are_refused() {
+        for bad in [
+            "",
+            ".",
+            "..",
+            ".hidden",
+            "a/b",
+            "a\\b",
+            "a\0b",
+            &"x".repeat(MAX_NAME_BYTES + 1),
+        ] {
+            assert!(check_name(bad).is_err(), "{bad:?} accepted");
+        }
+        for good in ["q1_coil_in", "result1.xlsx", "a..b", &"x".repeat(MAX_NAME_BYTES)] {
+            check_name(good).unwrap();
+        }
+    }
+
+    #[test]
+    fn a_folder_is_replaced_whole_and_stale_partials_are_removed() {
+        let out = tempfile::tempdir().unwrap();
+        write_report(out.path(), "s", &files("old")).unwrap();
+        std::fs::create_dir(out.path().join(".s.partial-AbC123")).unwrap();
+        std::fs::create_dir(out.path().join(".t.partial-AbC123")).unwrap();
+        write_report(out.path(), "s", &files("new")).unwrap();
+        assert_eq!(std::fs::read(out.path().join("s/a.txt")).unwrap(), b"new");
+        let mut left: Vec<_> = std::fs::read_dir(out.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().into_string().unwrap())
+            .collect();
+        left.sort();
+        assert_eq!(left, [".benchdragon.lock", ".t.partial-AbC123", "s"]);
+    }
+
+    #[test]
+    fn an_old_folder_renamed_aside_by_a_killed_run_is_put_back() {
+        let out = tempfile::tempdir().unwrap();
+        write_report(out.path(), "s", &files("old")).unwrap();
+        std::fs::rename(out.path().join("s"), out.path().join(".s.old-xyz789")).unwrap();
+        recover(out.path(), "s").unwrap();
+        assert_eq!(std::fs::read(out.path().join("s/a.txt")).unwrap(), b"old");
+    }
+
+    #[test]
+    fn the_fallback_swap_replaces_a_folder() {
+        let out = tempfile::tempdir().unwrap();
+        write_report(out.path(), "s", &files("old")).unwrap();
+        let tmp = tempfile::Builder::new()
+            .prefix(".s.partial-")
+            .tempdir_in(out.path())
+            .unwrap();
+        std::fs::write(tmp.path().join("a.txt"), b"new").unwrap();
+        swap_in(out.path(), "s", tmp, &out.path().join("s"), false).unwrap();
+        assert_eq!(std::fs::read(out.path().join("s/a.txt")).unwrap(), b"new");
+        let left: Vec<_> = std::fs::read_dir(out.path()).unwrap().collect();
+        assert_eq!(left.len(), 2, "{left:?}");
+    }
+
+    #[test]
+    fn a_folder_holding_what_the_tool_never_writes_is_not_replaced() {
+        let out = tempfile::tempdir().unwrap();
+        std::fs::create_dir_all(out.path().join("s/sub")).unwrap();
+        let e = write_report(out.path(), "s", &files("new")).unwrap_err();
+        assert!(e.to_string().contains("is a folder"), "{e}");
+        assert!(out.path().join("s/sub").is_dir());
+        std::fs::write(out.path().join("f"), b"keep").unwrap();
+        let e = write_report(out.path(), "f", &files("new")).unwrap_err();
+        assert!(e.to_string().contains("is a regular file, not an output folder"), "{e}");
+        assert_eq!(std::fs::read(out.path().join("f")).unwrap(), b"keep");
+    }
 }

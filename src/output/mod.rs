@@ -6,6 +6,7 @@
 mod animate;
 mod csv;
 mod dir;
+mod file;
 mod plot;
 mod plot_dragon;
 mod plot_heatmap;
@@ -21,7 +22,11 @@ pub use self::animate::{
     DEFAULT_MAX_FRAMES,
 };
 pub use self::csv::trajectory_csv;
-pub use self::dir::{report_files, write_file_atomic, write_report, OutputError};
+pub use self::dir::{
+    check_name, check_out_folder, report_files, write_report, write_reports, OutputError, ReportFolder, LOCK_FILE,
+    LOCK_WAIT, MAX_NAME_BYTES,
+};
+pub use self::file::{file_target, write_file_atomic};
 pub use self::plot::{ImageFormat, PlotError, DEFAULT_PICTURE_SIZE};
 pub use self::plot_dragon::{dragon_picture, DragonPicture, HIGHLIGHT_FILL};
 pub use self::plot_heatmap::{speed_heatmap, LEVELS};

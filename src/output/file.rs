@@ -1,0 +1,132 @@
+//! Writes one file the user named (`render -o`, `animate -o`), all or
+//! nothing and never over something that is not a regular file: the bytes
+//! go into a temporary file beside the target, which is then renamed over
+//! it.
+//!
+//! - A symbolic link is written *through*: the file it points to is
+//!   replaced, the link stays. A link to nothing is refused.
+//! - A folder, device, FIFO or socket is refused: renaming over it would
+//!   replace it (as root, `/dev/null` would become a regular file).
+//! - An existing file keeps its permissions; a new one gets 0644.
+
+use super::dir::{io, kind, OutputError};
+use std::path::{Path, PathBuf};
+
+/// The regular file that writing `path` replaces or creates: `path`
+/// itself, or the file a symbolic link at `path` points to. Refuses
+/// anything else, and a missing folder. Costs a few `stat`s; call it before
+/// any work.
+pub fn file_target(path: &Path) -> Result<PathBuf, OutputError> {
+    let not_ours = |p: &Path, why: String| OutputError::NotOurs {
+        path: p.to_path_buf(),
+        why,
+    };
+    let target = match path.symlink_metadata() {
+        Ok(m) if m.file_type().is_symlink() => match std::fs::canonicalize(path) {
+            Ok(t) => t,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                return Err(not_ours(
+                    path,
+                    "is a symbolic link to nothing; point it at a file or remove it".into(),
+                ))
+            }
+            Err(e) => return Err(io(path)(e)),
+        },
+        Ok(_) => path.to_path_buf(),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => path.to_path_buf(),
+        Err(e) => return Err(io(path)(e)),
+    };
+    match target.metadata() {
+        Ok(m) if m.is_file() => {}
+        Ok(m) => {
+            let why = if target == path {
+                format!("is {}, not a regular file", kind(&m))
+            } else {
+                format!(
+                    "links to {}, which is {}, not a regular file",
+                    target.display(),
+                    kind(&m)
+                )
+            };
+            return Err(not_ours(path, why));
+        }
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            let dir = parent(&target);
+            if !dir.is_dir() {
+                return Err(OutputError::NotAFolder {
+                    path: dir.to_path_buf(),
+                    why: format!("no such folder, so {} cannot be written", path.display()),
+                });
+            }
+        }
+        Err(e) => return Err(io(&target)(e)),
+    }
+    Ok(target)
+}
+
+/// The folder `path` is in (`.` for a bare name).
+fn parent(path: &Path) -> &Path {
+    match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    }
+}
+
+/// Writes one file all or nothing, through a symbolic link, never over a
+/// non-regular file (see the module doc).
+pub fn write_file_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
+    use std::io::Write as _;
+    let target = file_target(path)?;
+    let old_permissions = target.metadata().ok().map(|m| m.permissions());
+    let mut tmp = tempfile::Builder::new()
+        .prefix(".benchdragon-partial-")
+        .tempfile_in(parent(&target))
+        .map_err(io(parent(&target)))?;
+    tmp.write_all(bytes).map_err(io(tmp.path()))?;
+    // A temporary file is private (0600); the result is an ordinary file.
+    let permissions = match old_permissions {
+        Some(p) => p,
+        #[cfg(unix)]
+        None => {
+            use std::os::unix::fs::PermissionsExt as _;
+            std::fs::Permissions::from_mode(0o644)
+        }
+        #[cfg(not(unix))]
+        None => tmp.as_file().metadata().map_err(io(tmp.path()))?.permissions(),
+    };
+    tmp.as_file().set_permissions(permissions).map_err(io(tmp.path()))?;
+    tmp.persist(&target).map_err(|e| io(&target)(e.error))?;
+    Ok(())
+}
+
+#[cfg(all(test, unix))]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_link_is_written_through_and_stays_a_link() {
+        let dir = tempfile::tempdir().unwrap();
+        let real = dir.path().join("real.svg");
+        std::fs::write(&real, b"old").unwrap();
+        let link = dir.path().join("link.svg");
+        std::os::unix::fs::symlink(&real, &link).unwrap();
+        write_file_atomic(&link, b"new").unwrap();
+        assert!(link.symlink_metadata().unwrap().file_type().is_symlink());
+        assert_eq!(std::fs::read(&real).unwrap(), b"new");
+    }
+
+    #[test]
+    fn folders_fifos_and_dangling_links_are_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        let e = write_file_atomic(dir.path(), b"x").unwrap_err();
+        assert!(e.to_string().contains("is a folder, not a regular file"), "{e}");
+        let dangling = dir.path().join("dangling.svg");
+        std::os::unix::fs::symlink(dir.path().join("nothing"), &dangling).unwrap();
+        let e = write_file_atomic(&dangling, b"x").unwrap_err();
+        assert!(e.to_string().contains("symbolic link to nothing"), "{e}");
+        let e = write_file_atomic(Path::new("/dev/null"), b"x").unwrap_err();
+        assert!(e.to_string().contains("is a device"), "{e}");
+        let e = write_file_atomic(&dir.path().join("no/such/x.svg"), b"x").unwrap_err();
+        assert!(e.to_string().contains("no such folder"), "{e}");
+    }
+}
