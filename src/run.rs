@@ -9,7 +9,7 @@ use crate::analytic::{
 use crate::chain::{ChainError, ChainState};
 use crate::engine::{EngineError, EngineModel};
 use crate::output::{ContactReport, Report, ReportRow};
-use crate::scene::{Scene, SceneError, Study, MAX_ENGINE_STEPS};
+use crate::scene::{engine_steps, Scene, SceneError, Study};
 use crate::studies::{max_head_speed, min_pitch, shortening_study, StudyError};
 use serde_json::json;
 
@@ -269,18 +269,7 @@ pub fn run_engine(scene: &Scene) -> Result<(Report, EngineFigures), SceneError> 
 /// is reached (not during a contact search, which runs as one piece).
 pub fn run_engine_with_progress(scene: &Scene, progress: &dyn Fn(f64)) -> Result<(Report, EngineFigures), SceneError> {
     let (t_min, t_max) = (scene.times[0], scene.t_end);
-    // Each sample interval is a whole number of steps of at most 1/step_hz.
-    let steps = (t_max - t_min) * scene.engine.step_hz + scene.times.len() as f64;
-    if steps.is_nan() || steps > MAX_ENGINE_STEPS {
-        return Err(scene.error(
-            "engine.step_hz",
-            format!(
-                "{} Hz over the {} s of the time span is {steps:.3e} engine steps; at most {MAX_ENGINE_STEPS:e}",
-                scene.engine.step_hz,
-                t_max - t_min
-            ),
-        ));
-    }
+    check_engine_cost(scene)?;
     let head = || head_motion(scene);
     let new_engine = || {
         EngineModel::new(scene.path.as_ref(), &scene.dragon, head(), scene.engine, t_min)
@@ -351,6 +340,23 @@ pub fn run_engine_with_progress(scene: &Scene, progress: &dyn Fn(f64)) -> Result
         .figures
         .push(("engine_steps".into(), serde_json::json!(figures.steps)));
     Ok((report, figures))
+}
+
+/// Refuses an engine run of `scene` past [`MAX_ENGINE_STEPS`] steps or
+/// [`MAX_ENGINE_BOARD_STEPS`] steps × boards (`engine.step_hz` × the time
+/// span). Costs nothing: the command line checks every scene with it before
+/// running any.
+///
+/// [`MAX_ENGINE_STEPS`]: crate::scene::MAX_ENGINE_STEPS
+/// [`MAX_ENGINE_BOARD_STEPS`]: crate::scene::MAX_ENGINE_BOARD_STEPS
+pub fn check_engine_cost(scene: &Scene) -> Result<(), SceneError> {
+    engine_steps(
+        scene.engine.step_hz,
+        scene.t_end - scene.times[0],
+        scene.times.len(),
+        scene.dragon.board_count(),
+    )
+    .map_err(|(field, message)| scene.error(field, message))
 }
 
 /// The engine's states at `times`, reporting each time to `progress`.

@@ -1,10 +1,18 @@
 //! Sweeps: one scene run over a grid of `--set` values, in parallel, with
 //! the study's figures per grid point.
+//!
+//! The grid is never built: its size is checked against
+//! [`MAX_SWEEP_POINTS`] before anything runs, and each point's values are
+//! computed from its index. Each point's report is reduced to its
+//! [`SweepPoint`] (a few numbers) as soon as it is done, so the memory of a
+//! sweep is that of the points running at once plus a few numbers per point.
+//! Errors caused by a `--set` value name that `--set` argument.
 
 use crate::dragon::sat_gap;
+use crate::numeric::readable;
 use crate::output::Report;
 use crate::run::run_analytic;
-use crate::scene::{apply_overrides, check_scene, parse_config, Override, SceneError};
+use crate::scene::{apply_overrides, check_scene, parse_config, Override, SceneError, MAX_SWEEP_POINTS};
 use crate::units::{Meter, MeterPerSecond, Second};
 use rayon::prelude::*;
 
@@ -28,22 +36,55 @@ pub struct SweepPoint {
     pub peak_time: Second,
 }
 
-/// The grid of all combinations of the overrides' values.
-pub fn grid(overrides: &[Override]) -> Vec<Vec<(String, f64)>> {
-    let mut points: Vec<Vec<(String, f64)>> = vec![Vec::new()];
-    for o in overrides {
-        points = points
-            .into_iter()
-            .flat_map(|p| {
-                o.values.iter().map(move |&v| {
-                    let mut q = p.clone();
-                    q.push((o.field.clone(), v));
-                    q
-                })
-            })
-            .collect();
+/// Why a sweep failed.
+#[derive(Debug, thiserror::Error)]
+pub enum SweepError {
+    /// The scene itself (or a field no `--set` touched) is at fault.
+    #[error(transparent)]
+    Scene(#[from] SceneError),
+    /// A value given by `--set` is at fault.
+    #[error("--set {field}={}: {message}", readable(*value))]
+    Set {
+        /// The field set.
+        field: String,
+        /// The value at the failing grid point.
+        value: f64,
+        /// What is wrong, naming the field the models blame.
+        message: String,
+    },
+    /// The grid has too many points.
+    #[error("--set: the grid has {points:.3e} points ({counts}); at most {MAX_SWEEP_POINTS}")]
+    TooLarge {
+        /// Its number of points.
+        points: f64,
+        /// Each `--set`'s value count, as `a × b`.
+        counts: String,
+    },
+}
+
+/// Number of grid points, refused past [`MAX_SWEEP_POINTS`] (computed
+/// without building the grid, and without overflow).
+pub fn grid_size(overrides: &[Override]) -> Result<usize, SweepError> {
+    let points: f64 = overrides.iter().map(|o| o.values.len() as f64).product();
+    if points > MAX_SWEEP_POINTS as f64 {
+        let counts: Vec<String> = overrides.iter().map(|o| o.values.len().to_string()).collect();
+        return Err(SweepError::TooLarge {
+            points,
+            counts: counts.join(" × "),
+        });
     }
-    points
+    Ok(points as usize)
+}
+
+/// The values of grid point `index` (the last override varies fastest).
+pub fn grid_point(overrides: &[Override], mut index: usize) -> Vec<(String, f64)> {
+    let mut values = vec![(String::new(), 0.0); overrides.len()];
+    for (slot, o) in values.iter_mut().zip(overrides).rev() {
+        let n = o.values.len().max(1);
+        *slot = (o.field.clone(), o.values.get(index % n).copied().unwrap_or(f64::NAN));
+        index /= n;
+    }
+    values
 }
 
 /// Runs the scene text `source` (from `file`) at every grid point, in
@@ -53,42 +94,55 @@ pub fn sweep(
     file: &str,
     overrides: &[Override],
     on_point: &(dyn Fn() + Sync),
-) -> Result<Vec<SweepPoint>, SceneError> {
+) -> Result<Vec<SweepPoint>, SweepError> {
+    let n = grid_size(overrides)?;
     let base = parse_config(source, file)?;
-    grid(overrides)
+    (0..n)
         .into_par_iter()
-        .map(|values| {
-            let config = apply_overrides(&base, &values).map_err(|message| SceneError::Invalid {
-                file: file.to_string(),
-                line: None,
-                field: values.first().map(|v| v.0.clone()).unwrap_or_default(),
+        .map(|k| {
+            let values = grid_point(overrides, k);
+            let config = apply_overrides(&base, &values).map_err(|(field, message)| SweepError::Set {
+                value: values.iter().find(|v| v.0 == field).map_or(f64::NAN, |v| v.1),
+                field,
                 message,
             })?;
-            let scene = check_scene(config, source, file).map_err(|e| with_point(e, &values))?;
-            let report = run_analytic(&scene).map_err(|e| with_point(e, &values))?;
+            let scene = check_scene(config, source, file).map_err(|e| at_point(e, &values))?;
+            let report = run_analytic(&scene).map_err(|e| at_point(e, &values))?;
             on_point();
             Ok(figures(&report, values))
         })
         .collect()
 }
 
-/// Adds the grid point to an error's message.
-fn with_point(e: SceneError, values: &[(String, f64)]) -> SceneError {
-    let at: Vec<String> = values.iter().map(|(f, v)| format!("{f}={v}")).collect();
-    match e {
-        SceneError::Invalid {
-            file,
-            line,
-            field,
-            message,
-        } => SceneError::Invalid {
-            file,
-            line,
-            field,
-            message: format!("{message} (at {})", at.join(", ")),
-        },
-        other => other,
+/// An error at a grid point: blamed on the `--set` whose field it names
+/// (or one inside it: `path` for `path.pitch`), else the scene's error with
+/// the grid point added to its message.
+fn at_point(e: SceneError, values: &[(String, f64)]) -> SweepError {
+    let SceneError::Invalid {
+        file,
+        line,
+        field,
+        message,
+    } = e
+    else {
+        return e.into();
+    };
+    let within =
+        |set: &str| set == field || set.starts_with(&format!("{field}.")) || field.starts_with(&format!("{set}."));
+    if let Some((set, value)) = values.iter().find(|(set, _)| within(set)) {
+        return SweepError::Set {
+            field: set.clone(),
+            value: *value,
+            message: format!("field `{field}`: {message}"),
+        };
     }
+    let at: Vec<String> = values.iter().map(|(f, v)| format!("{f}={}", readable(*v))).collect();
+    SweepError::Scene(SceneError::Invalid {
+        file,
+        line,
+        field,
+        message: format!("{message} (at {})", at.join(", ")),
+    })
 }
 
 /// The figures of one report.

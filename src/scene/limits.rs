@@ -31,12 +31,48 @@ pub const MIN_ENTRY_RADIUS: Meter = 1e-6;
 /// Largest number of RK4 steps of the head's grid.
 pub const MAX_RK4_STEPS: f64 = 1e7;
 
-/// Largest number of engine steps one run may take.
-pub const MAX_ENGINE_STEPS: f64 = 1e8;
+/// Largest number of engine steps one run may take (`engine.step_hz` ×
+/// the time span, plus one per sample), whatever the dragon's size.
+pub const MAX_ENGINE_STEPS: f64 = 1e7;
+
+/// Largest number of engine steps × boards one run may take: an engine
+/// step costs about 0.8 µs of CPU per board (README, "Scaling"), so this
+/// bounds a run to a few minutes (223 boards: 9e5 steps; question 1 at
+/// 120 Hz takes 36,000).
+pub const MAX_ENGINE_BOARD_STEPS: f64 = 2e8;
+
+/// Largest scene file (bytes). A 100,000-board `Boards` list is about
+/// 6 MB; anything larger is not a scene (`run /dev/zero` stops here).
+pub const MAX_SCENE_BYTES: u64 = 16 * 1024 * 1024;
+
+/// Largest number of grid points of one sweep (the product of every
+/// `--set`'s value count), checked before any point is run.
+pub const MAX_SWEEP_POINTS: usize = 100_000;
 
 /// `x ≤ limit`, false for NaN (so a NaN breaks every limit).
 fn at_most(x: f64, limit: f64) -> bool {
     x <= limit
+}
+
+/// The engine run over `span` (s) at `step_hz` with `samples` sample
+/// times and `boards` boards is bounded: at most [`MAX_ENGINE_STEPS`] steps
+/// and [`MAX_ENGINE_BOARD_STEPS`] steps × boards. Costs nothing; checked
+/// before the engine is built.
+pub fn engine_steps(step_hz: f64, span: Second, samples: usize, boards: usize) -> Result<(), Problem> {
+    // Each sample interval is a whole number of steps of at most 1/step_hz.
+    let steps = span * step_hz + samples as f64;
+    let board_steps = steps * boards as f64;
+    if !(at_most(steps, MAX_ENGINE_STEPS) && at_most(board_steps, MAX_ENGINE_BOARD_STEPS)) {
+        return Err((
+            "engine.step_hz",
+            format!(
+                "{step_hz:e} Hz over the {span:e} s time span is {steps:.3e} engine steps of {boards} boards \
+                 ({board_steps:.3e} board-steps); at most {MAX_ENGINE_STEPS:e} steps and \
+                 {MAX_ENGINE_BOARD_STEPS:e} board-steps: lower engine.step_hz or shorten the time span"
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// A trajectory workbook has a column per sample.

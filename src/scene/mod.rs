@@ -5,6 +5,7 @@ mod config;
 mod limits;
 mod locate;
 mod overrides;
+mod source;
 mod validate;
 
 pub use self::config::{
@@ -12,8 +13,10 @@ pub use self::config::{
     StudyConfig, TimeConfig,
 };
 pub use self::limits::{
-    MAX_ENGINE_STEPS, MAX_PATH_SCALE, MAX_RK4_STEPS, MAX_SCURVE_SIZE, MIN_ENTRY_RADIUS, XLSX_MAX_COLUMNS,
+    engine_steps, MAX_ENGINE_BOARD_STEPS, MAX_ENGINE_STEPS, MAX_PATH_SCALE, MAX_RK4_STEPS, MAX_SCENE_BYTES,
+    MAX_SCURVE_SIZE, MAX_SWEEP_POINTS, MIN_ENTRY_RADIUS, XLSX_MAX_COLUMNS,
 };
 pub use self::locate::locate_field;
-pub use self::overrides::{apply_overrides, parse_set, Override};
+pub use self::overrides::{apply_overrides, parse_set, Override, MAX_SWEEP_VALUES};
+pub use self::source::read_scene_file;
 pub use self::validate::{check_scene, load_scene, parse_config, parse_scene, Scene, SceneError, Study};

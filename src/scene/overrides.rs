@@ -38,16 +38,24 @@ pub fn parse_set(text: &str) -> Result<Override, String> {
     };
     let parts: Vec<&str> = spec.split(':').collect();
     let values = match parts.as_slice() {
-        [one] => one.split(',').map(num).collect::<Result<Vec<_>, _>>()?,
+        [one] => {
+            if one.split(',').count() > MAX_SWEEP_VALUES {
+                return Err(format!("`{text}`: more than {MAX_SWEEP_VALUES} values"));
+            }
+            one.split(',').map(num).collect::<Result<Vec<_>, _>>()?
+        }
         [a, b, c] => {
             let (start, end, step) = (num(a)?, num(b)?, num(c)?);
             if step <= 0.0 || end < start {
                 return Err(format!("`{text}`: a range needs START ≤ END and STEP > 0"));
             }
-            let n = ((end - start) / step + 1e-9).floor() as usize + 1;
-            if n > MAX_SWEEP_VALUES {
-                return Err(format!("`{text}`: {n} values; at most {MAX_SWEEP_VALUES}"));
+            // Counted in f64 and checked before the cast, so a huge range
+            // neither wraps nor saturates.
+            let count = ((end - start) / step + 1e-9).floor() + 1.0;
+            if !(count <= MAX_SWEEP_VALUES as f64) {
+                return Err(format!("`{text}`: {count:.3e} values; at most {MAX_SWEEP_VALUES}"));
             }
+            let n = count as usize;
             // Multiply rather than accumulate, so 0.40 + 20·0.01 is 0.60, not 0.6000000001.
             (0..n).map(|k| round_to_step(start + k as f64 * step, step)).collect()
         }
@@ -69,31 +77,37 @@ fn round_to_step(x: f64, step: f64) -> f64 {
     (x * scale).round() / scale
 }
 
-/// The configuration with `field` set to `value`; an error names the field
-/// when it does not exist or is not a number.
-pub fn apply_overrides(config: &SceneConfig, sets: &[(String, f64)]) -> Result<SceneConfig, String> {
-    let mut v = serde_json::to_value(config).map_err(|e| e.to_string())?;
+/// Largest value an integer field takes from `--set` (2^53: every whole
+/// number up to it is exact in f64; a board count is refused far below).
+pub const MAX_SET_INTEGER: f64 = 9_007_199_254_740_992.0;
+
+/// The configuration with each `(field, value)` set; an error is
+/// `(field, what is wrong)` when the field does not exist or is not a
+/// number.
+pub fn apply_overrides(config: &SceneConfig, sets: &[(String, f64)]) -> Result<SceneConfig, (String, String)> {
+    let first = || sets.first().map(|s| s.0.clone()).unwrap_or_default();
+    let mut v = serde_json::to_value(config).map_err(|e| (first(), e.to_string()))?;
     for (field, value) in sets {
+        let fail = |message: String| (field.clone(), message);
         let mut node = &mut v;
         for part in field.split('.') {
-            node =
-                descend(node, part).ok_or_else(|| format!("--set {field}: the scene has no field `{part}` there"))?;
+            node = descend(node, part).ok_or_else(|| fail(format!("the scene has no field `{part}` there")))?;
         }
         match node {
             // Integer fields (a board count) take integral values only.
             Value::Number(n) if n.is_u64() || n.is_i64() => {
-                if value.fract() != 0.0 || *value < 0.0 {
-                    return Err(format!(
-                        "--set {field}: the field takes a whole number ≥ 0, got {value}"
-                    ));
+                if value.fract() != 0.0 || *value < 0.0 || *value > MAX_SET_INTEGER {
+                    return Err(fail(format!(
+                        "the field takes a whole number from 0 to {MAX_SET_INTEGER:e}, got {value:e}"
+                    )));
                 }
                 *node = serde_json::json!(*value as u64);
             }
             Value::Number(_) => *node = serde_json::json!(value),
-            other => return Err(format!("--set {field}: the field holds {other}, not a number")),
+            other => return Err(fail(format!("the field holds {other}, not a number"))),
         }
     }
-    serde_json::from_value(v).map_err(|e| format!("--set: {e}"))
+    serde_json::from_value(v).map_err(|e| (first(), e.to_string()))
 }
 
 /// The child `key` of `node`, looking through enum variants ({"Spiral": {..}}).
@@ -127,5 +141,6 @@ mod tests {
         assert!(parse_set("path.pitch=a").is_err());
         assert!(parse_set("path.pitch=1:0:0.1").is_err());
         assert!(parse_set("path.pitch=nan").is_err());
+        assert!(parse_set("path.pitch=0:1e300:1e-300").unwrap_err().contains("at most"));
     }
 }

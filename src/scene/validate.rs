@@ -27,12 +27,12 @@ pub const MAX_BOARDS: usize = 100_000;
 #[derive(Debug, thiserror::Error)]
 pub enum SceneError {
     /// The file could not be read.
-    #[error("{file}: cannot read the scene: {source}")]
+    #[error("{file}: cannot read the scene: {error}")]
     Io {
         /// The file.
         file: String,
-        /// The reason.
-        source: std::io::Error,
+        /// The reason (part of this message, so not a separate source).
+        error: std::io::Error,
     },
     /// RON syntax, an unknown or missing field, or a value of the wrong type.
     #[error("{file}:{line}:{col}: {message}")]
@@ -185,12 +185,8 @@ fn invalid(file: &str, source: &str, field: &str, message: impl fmt::Display) ->
 
 /// Reads and checks the scene file at `file`.
 pub fn load_scene(file: &FsPath) -> Result<Scene, SceneError> {
-    let name = file.display().to_string();
-    let source = std::fs::read_to_string(file).map_err(|source| SceneError::Io {
-        file: name.clone(),
-        source,
-    })?;
-    parse_scene(&source, &name)
+    let source = super::read_scene_file(file)?;
+    parse_scene(&source, &file.display().to_string())
 }
 
 /// Parses and checks scene text; `file` names it in errors. Optional
@@ -202,12 +198,15 @@ pub fn parse_scene(source: &str, file: &str) -> Result<Scene, SceneError> {
 /// Parses scene text into its unchecked configuration.
 pub fn parse_config(source: &str, file: &str) -> Result<SceneConfig, SceneError> {
     let options = ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
-    options.from_str(source).map_err(|e| SceneError::Syntax {
-        file: file.to_string(),
-        line: e.span.start.line,
-        col: e.span.start.col,
-        message: e.code.to_string(),
-    })
+    // Windows editors save UTF-8 with a byte-order mark; it is not RON.
+    options
+        .from_str(source.strip_prefix('\u{feff}').unwrap_or(source))
+        .map_err(|e| SceneError::Syntax {
+            file: file.to_string(),
+            line: e.span.start.line,
+            col: e.span.start.col,
+            message: e.code.to_string(),
+        })
 }
 
 /// Checks a configuration read from `source` (the text, for line numbers).
@@ -293,14 +292,11 @@ impl Checker<'_> {
                 report_times,
                 report_handles,
                 allow_overlap,
-            } => {
-                self.report_times(report_times, start, end)?;
-                Study::Trajectory {
-                    report_times: report_times.clone(),
-                    report_handles: handles(report_handles, "study.report_handles")?,
-                    allow_overlap: *allow_overlap,
-                }
-            }
+            } => Study::Trajectory {
+                report_times: self.report_times(report_times, start, end)?,
+                report_handles: handles(report_handles, "study.report_handles")?,
+                allow_overlap: *allow_overlap,
+            },
             StudyConfig::FirstContact { report_handles } => Study::FirstContact {
                 report_handles: handles(report_handles, "study.report_handles")?,
             },
@@ -352,7 +348,7 @@ impl Checker<'_> {
                 let Some(sc) = &scurve else {
                     return Err(self.err("study", "the Turnaround study needs a Turnaround path"));
                 };
-                self.report_times(report_times, start, end)?;
+                let report_times = self.report_times(report_times, start, end)?;
                 for &k in ratios {
                     self.num("study.ratios", k, k > 0.0, "radius ratios must be > 0")?;
                 }
@@ -371,7 +367,7 @@ impl Checker<'_> {
                     ..ShorteningOptions::default()
                 });
                 Study::Turnaround {
-                    report_times: report_times.clone(),
+                    report_times,
                     report_handles: handles(report_handles, "study.report_handles")?,
                     shortening,
                     allow_overlap: *allow_overlap,
@@ -454,8 +450,10 @@ impl Checker<'_> {
         SCurve::design(spec).map(Some).map_err(|e| self.err("path", e))
     }
 
-    /// Every report time lies in the time span.
-    fn report_times(&self, times: &[f64], start: f64, end: f64) -> Result<(), SceneError> {
+    /// Every report time lies in the time span; returned sorted, each
+    /// once (times within 1e-9 s of each other are one). Times between
+    /// samples are kept: the models place the chain at any time.
+    fn report_times(&self, times: &[f64], start: f64, end: f64) -> Result<Vec<f64>, SceneError> {
         for &rt in times {
             self.num(
                 "study.report_times",
@@ -464,7 +462,10 @@ impl Checker<'_> {
                 &format!("report times must lie in time.start..=time.end = {start}..={end}"),
             )?;
         }
-        Ok(())
+        let mut sorted = times.to_vec();
+        sorted.sort_by(f64::total_cmp);
+        sorted.dedup_by(|b, a| *b - *a <= 1e-9);
+        Ok(sorted)
     }
 
     fn engine(&self, e: &EngineConfig) -> Result<EngineSettings, SceneError> {
