@@ -3,14 +3,15 @@
 
 use crate::analytic::{AnalyticModel, HeadMotion};
 use crate::compare::{compare_states, comparison_csv};
+use crate::numeric::{readable, readable_numbers};
 use crate::output::{
-    animation_html, dragon_picture, error_plot, human_summary, report_animation, report_files, report_pictures,
-    summary_json, write_file_atomic, write_report, Animation, AnimationModel, DragonPicture, ImageFormat,
-    DEFAULT_PICTURE_SIZE,
+    animation_html, check_name, check_out_folder, dragon_picture, error_plot, file_target, human_summary,
+    report_animation, report_files, report_pictures, summary_json, write_file_atomic, write_report, write_reports,
+    Animation, AnimationModel, DragonPicture, ImageFormat, ReportFolder, DEFAULT_PICTURE_SIZE,
 };
-use crate::run::{run_analytic, run_engine_with_progress};
-use crate::scene::{load_scene, parse_set, Labels, Override};
-use crate::sweep::{sweep, sweep_csv, sweep_figure};
+use crate::run::{check_engine_cost, run_analytic, run_engine_with_progress};
+use crate::scene::{load_scene, parse_set, read_scene_file, Labels, Override};
+use crate::sweep::{grid_size, sweep, sweep_csv, sweep_figure};
 use anyhow::Context;
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -167,6 +168,13 @@ fn engine_with_bar(
     result
 }
 
+/// An error as the binary prints it: its whole chain of causes (`{:#}`),
+/// with numbers of more than 20 digits in exponent form
+/// ([`readable_numbers`]), wherever the message was formatted.
+pub fn error_message(e: &anyhow::Error) -> String {
+    readable_numbers(&format!("{e:#}"))
+}
+
 /// Runs the command line; errors carry their context for `main` to print.
 pub fn run() -> anyhow::Result<()> {
     let cli = Cli::parse();
@@ -181,7 +189,27 @@ pub fn run() -> anyhow::Result<()> {
             pictures,
             animate,
         } => {
+            check_out_folder(&out).context("--out")?;
             let loaded = scenes.iter().map(|p| load_scene(p)).collect::<Result<Vec<_>, _>>()?;
+            // Every output name, and the engine's cost, before any run.
+            for (i, scene) in loaded.iter().enumerate() {
+                check_name(&scene.stem)
+                    .with_context(|| format!("{}: its output folder {}/{}", scene.file, out.display(), scene.stem))?;
+                if let Some(other) = loaded[..i].iter().find(|o| o.stem == scene.stem) {
+                    anyhow::bail!(
+                        "scenes {} and {} would both write {}: rename one of them",
+                        other.file,
+                        scene.file,
+                        out.join(&scene.stem).display()
+                    );
+                }
+                if let Some(x) = &scene.outputs.xlsx {
+                    check_name(&format!("{x}.xlsx")).map_err(|e| scene.error("outputs.xlsx", e))?;
+                }
+                if model == Model::Engine {
+                    check_engine_cost(scene)?;
+                }
+            }
             let mut outputs = Vec::new();
             for scene in &loaded {
                 let report = match model {
@@ -214,9 +242,13 @@ pub fn run() -> anyhow::Result<()> {
                 }
                 outputs.push((report, files));
             }
-            for (report, files) in &outputs {
-                let dir = write_report(&out, &report.scene, files)
-                    .with_context(|| format!("writing the output of scene {}", report.scene))?;
+            // All folders at once: none is replaced unless every one is complete.
+            let folders: Vec<ReportFolder> = outputs
+                .iter_mut()
+                .map(|(report, files)| (report.scene.clone(), std::mem::take(files)))
+                .collect();
+            let dirs = write_reports(&out, &folders).context("writing the output")?;
+            for ((report, _), dir) in outputs.iter().zip(dirs) {
                 if !quiet {
                     eprint!("{}", human_summary(report));
                     eprintln!("  written to {}", dir.display());
@@ -228,7 +260,11 @@ pub fn run() -> anyhow::Result<()> {
             Ok(())
         }
         Command::Compare { scene, out, json } => {
+            check_out_folder(&out).context("--out")?;
             let scene = load_scene(&scene)?;
+            let name = format!("{}-compare", scene.stem);
+            check_name(&name).with_context(|| format!("{}: its output folder {}", scene.file, name))?;
+            check_engine_cost(&scene)?;
             let analytic = run_analytic(&scene)?;
             let (engine, figures) = engine_with_bar(&scene, false)?;
             // Compare at the instants both runs hold.
@@ -276,7 +312,7 @@ pub fn run() -> anyhow::Result<()> {
             let mut bytes = serde_json::to_vec_pretty(&summary).context("writing summary.json")?;
             bytes.push(b'\n');
             files.push(("summary.json".to_string(), bytes));
-            let dir = write_report(&out, &format!("{}-compare", scene.stem), &files)?;
+            let dir = write_report(&out, &name, &files).context("writing the output")?;
             eprintln!(
                 "{}: engine vs analytic over {} samples: max position error {:.3e} m (rms {:.3e} m), \
                  max speed error {:.3e} m/s, max joint error {:.3e} m; written to {}",
@@ -295,17 +331,28 @@ pub fn run() -> anyhow::Result<()> {
         }
         Command::Render { scene, time, out } => {
             let format = ImageFormat::from_path(&out)
-                .with_context(|| format!("{}: the picture's name must end in .svg or .png", out.display()))?;
+                .with_context(|| format!("--out {}: the picture's name must end in .svg or .png", out.display()))?;
+            file_target(&out).context("--out")?;
             let scene = load_scene(&scene)?;
             let (state, highlight) = match time {
                 Some(t) => {
+                    let (t0, t1) = (scene.times[0], scene.t_end);
+                    if !(t >= t0 && t <= t1) {
+                        anyhow::bail!(
+                            "--at {}: must be a time in the scene's span, {}..={} s (time.start..=time.end of {})",
+                            readable(t),
+                            readable(t0),
+                            readable(t1),
+                            scene.file
+                        );
+                    }
                     let head = HeadMotion::new(
                         scene.path.as_ref(),
                         scene.head_q0,
                         scene.head_speed,
                         scene.integrator,
-                        scene.times[0],
-                        scene.t_end.max(t),
+                        t0,
+                        t1,
                     );
                     let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head);
                     let st = model.state(t).map_err(|e| crate::run::model_error(&scene, e))?;
@@ -329,12 +376,16 @@ pub fn run() -> anyhow::Result<()> {
                 ..DragonPicture::new(&scene.dragon, &state)
             };
             let bytes = dragon_picture(&picture, format, DEFAULT_PICTURE_SIZE).context("drawing the picture")?;
-            write_file_atomic(&out, &bytes)?;
+            write_file_atomic(&out, &bytes).context("writing the picture")?;
             eprintln!("t = {} s drawn to {}", state.t, out.display());
             Ok(())
         }
         Command::Animate { scene, out, engine } => {
+            file_target(&out).context("--out")?;
             let scene = load_scene(&scene)?;
+            if engine {
+                check_engine_cost(&scene)?;
+            }
             let report = run_analytic(&scene)?;
             let html = if engine {
                 let (eng, _) = engine_with_bar(&scene, false)?;
@@ -347,7 +398,7 @@ pub fn run() -> anyhow::Result<()> {
                 report_animation(&report, Some(scene.path.as_ref()))
             }
             .context("making the animation")?;
-            write_file_atomic(&out, html.as_bytes())?;
+            write_file_atomic(&out, html.as_bytes()).context("writing the animation")?;
             eprintln!("{} samples animated in {}", report.states.len(), out.display());
             Ok(())
         }
@@ -358,16 +409,19 @@ pub fn run() -> anyhow::Result<()> {
             print,
             quiet,
         } => {
-            let file = scene.display().to_string();
-            let source = std::fs::read_to_string(&scene).with_context(|| format!("{file}: cannot read the scene"))?;
-            let total = crate::sweep::grid(&sets).len() as u64;
-            let bar = progress(total, "grid points", quiet);
-            let points = sweep(&source, &file, &sets, &|| bar.inc(1))?;
-            bar.finish_and_clear();
-            let csv = sweep_csv(&points).context("writing sweep.csv")?;
+            check_out_folder(&out).context("--out")?;
+            let total = grid_size(&sets)?;
             let stem = scene
                 .file_stem()
                 .map_or("scene".into(), |s| s.to_string_lossy().into_owned());
+            let name = format!("{stem}-sweep");
+            check_name(&name).with_context(|| format!("{}: its output folder {name}", scene.display()))?;
+            let file = scene.display().to_string();
+            let source = read_scene_file(&scene)?;
+            let bar = progress(total as u64, "grid points", quiet);
+            let points = sweep(&source, &file, &sets, &|| bar.inc(1))?;
+            bar.finish_and_clear();
+            let csv = sweep_csv(&points).context("writing sweep.csv")?;
             let mut files = vec![("sweep.csv".to_string(), csv.clone())];
             if points.len() > 1 {
                 files.push((
@@ -375,7 +429,7 @@ pub fn run() -> anyhow::Result<()> {
                     sweep_figure(&points).context("drawing sweep.svg")?,
                 ));
             }
-            let dir = write_report(&out, &format!("{stem}-sweep"), &files)?;
+            let dir = write_report(&out, &name, &files).context("writing the output")?;
             eprintln!(
                 "{} grid points written to {}",
                 points.len(),

@@ -10,7 +10,7 @@ fn main() -> ExitCode {
     match benchdragon::cli::run() {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("Error: {e:#}");
+            eprintln!("Error: {}", benchdragon::cli::error_message(&e));
             ExitCode::FAILURE
         }
     }
