@@ -182,7 +182,14 @@ pub fn check_out_folder(out: &Path) -> Result<(), OutputError> {
                     },
                 })
             }
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => p = dir.parent(),
+            Err(e)
+                if matches!(
+                    e.kind(),
+                    std::io::ErrorKind::NotFound | std::io::ErrorKind::NotADirectory
+                ) =>
+            {
+                p = dir.parent()
+            }
             Err(e) => return Err(io(dir)(e)),
         }
     }

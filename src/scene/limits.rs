@@ -5,6 +5,7 @@
 //! message in the user's terms; `validate` adds the file and the line.
 
 use crate::dragon::DragonSpec;
+use crate::numeric::readable;
 use crate::path::Path;
 use crate::units::{Meter, MeterPerSecond, Second};
 
@@ -66,9 +67,11 @@ pub fn engine_steps(step_hz: f64, span: Second, samples: usize, boards: usize) -
         return Err((
             "engine.step_hz",
             format!(
-                "{step_hz:e} Hz over the {span:e} s time span is {steps:.3e} engine steps of {boards} boards \
+                "{} Hz over the {} s time span is {steps:.3e} engine steps of {boards} boards \
                  ({board_steps:.3e} board-steps); at most {MAX_ENGINE_STEPS:e} steps and \
-                 {MAX_ENGINE_BOARD_STEPS:e} board-steps: lower engine.step_hz or shorten the time span"
+                 {MAX_ENGINE_BOARD_STEPS:e} board-steps: lower engine.step_hz or shorten the time span",
+                readable(step_hz),
+                readable(span)
             ),
         ));
     }
