@@ -17,7 +17,6 @@
 //! for minutes or hours, and the test must fail, not hang.
 
 use assert_cmd::cargo::cargo_bin_cmd;
-use predicates::prelude::*;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 

@@ -52,7 +52,7 @@ pub fn parse_set(text: &str) -> Result<Override, String> {
             // Counted in f64 and checked before the cast, so a huge range
             // neither wraps nor saturates.
             let count = ((end - start) / step + 1e-9).floor() + 1.0;
-            if !(count <= MAX_SWEEP_VALUES as f64) {
+            if count.is_nan() || count > MAX_SWEEP_VALUES as f64 {
                 return Err(format!("`{text}`: {count:.3e} values; at most {MAX_SWEEP_VALUES}"));
             }
             let n = count as usize;
