@@ -7,24 +7,8 @@ use calamine::{open_workbook, Data, Reader, Xlsx};
 use predicates::prelude::*;
 use std::path::Path;
 
-/// A small dragon (5 boards) on the contest spiral: quick to run.
-const TINY: &str = r#"
-Scene(
-    name: "tiny",
-    dragon: Standard(body_count: 3),
-    path: Spiral(pitch: 0.55),
-    head: (speed: 1.0, start: Turn(16.0)),
-    time: (start: 0.0, end: 10.0, step: 1.0),
-    study: Trajectory(report_times: [0.0, 10.0]),
-    outputs: (trajectory_csv: true, xlsx: "result1"),
-)
-"#;
-
-fn write_scene(dir: &Path, name: &str, text: &str) -> std::path::PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p
-}
+mod common;
+use common::{write_scene, TINY};
 
 /// Runs `benchdragon run` on `text` and expects failure with `needles` in stderr.
 fn fails_with(text: &str, needles: &[&str]) {

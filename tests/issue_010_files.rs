@@ -17,32 +17,12 @@
 
 use assert_cmd::cargo::cargo_bin_cmd;
 use predicates::prelude::*;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-/// A small dragon (5 boards), 11 samples: runs in milliseconds.
-fn tiny(name: &str) -> String {
-    format!(
-        r#"Scene(
-    name: "{name}",
-    dragon: Standard(body_count: 3),
-    path: Spiral(pitch: 0.55),
-    head: (speed: 1.0, start: Turn(16.0)),
-    time: (start: 0.0, end: 10.0, step: 1.0),
-    study: Trajectory(report_times: [0.0, 10.0]),
-    outputs: (trajectory_csv: true, xlsx: "result1"),
-)"#
-    )
-}
-
-fn write(path: &Path, text: &str) -> PathBuf {
-    if let Some(d) = path.parent() {
-        std::fs::create_dir_all(d).unwrap();
-    }
-    std::fs::write(path, text).unwrap();
-    path.to_path_buf()
-}
+mod common;
+use common::{tiny, write_scene};
 
 /// Every name in `dir`, sorted.
 fn names(dir: &Path) -> Vec<String> {
@@ -80,12 +60,12 @@ fn run_ok(scenes: &[&Path], out: &Path) {
 fn stems_that_leave_the_output_folder_are_refused_and_nothing_outside_is_touched() {
     let dir = tempfile::tempdir().unwrap();
     let work = dir.path().join("work");
-    write(&work.join("keep.txt"), "the user's file");
+    write_scene(&work, "keep.txt", "the user's file");
     let out = work.join("out");
     std::fs::create_dir_all(out.join("older")).unwrap();
     // `...ron` has the stem `..`, `..ron` the stem `.`.
     for (file, stem) in [("...ron", "\"..\""), ("..ron", "\".\"")] {
-        let scene = write(&dir.path().join(file), &tiny("x"));
+        let scene = write_scene(dir.path(), &file, &tiny("x"));
         run_fails(&[&scene], &out, &[stem, "`.` or `..`"]);
         assert_eq!(
             std::fs::read_to_string(work.join("keep.txt")).unwrap(),
@@ -94,10 +74,10 @@ fn stems_that_leave_the_output_folder_are_refused_and_nothing_outside_is_touched
         assert_eq!(names(&out), ["older"], "{file}");
     }
     // A backslash is a plain character in a Linux file name, a separator elsewhere.
-    let scene = write(&dir.path().join("a\\b.ron"), &tiny("x"));
+    let scene = write_scene(dir.path(), "a\\b.ron", &tiny("x"));
     run_fails(&[&scene], &out, &["path separator"]);
     // Long enough for the folder, too long once the temporary suffix is added.
-    let scene = write(&dir.path().join(format!("{}.ron", "x".repeat(240))), &tiny("x"));
+    let scene = write_scene(dir.path(), &format!("{}.ron", "x".repeat(240)), &tiny("x"));
     run_fails(&[&scene], &out, &["240 bytes long; at most 200"]);
     assert_eq!(names(&out), ["older"]);
 }
@@ -106,15 +86,17 @@ fn stems_that_leave_the_output_folder_are_refused_and_nothing_outside_is_touched
 fn with_several_scenes_nothing_is_written_unless_every_output_name_is_good() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out");
-    let good = write(&dir.path().join("good.ron"), &tiny("good"));
-    let nul = write(
-        &dir.path().join("nul.ron"),
+    let good = write_scene(dir.path(), "good.ron", &tiny("good"));
+    let nul = write_scene(
+        dir.path(),
+        "nul.ron",
         &tiny("nul").replace(r#"xlsx: "result1""#, r#"xlsx: "res\u{0}ult""#),
     );
     run_fails(&[&good, &nul], &out, &["nul.ron", "outputs.xlsx", "NUL"]);
     assert!(names(&out).is_empty(), "{:?}", names(&out));
-    let long = write(
-        &dir.path().join("long.ron"),
+    let long = write_scene(
+        dir.path(),
+        "long.ron",
         &tiny("long").replace(r#""result1""#, &format!("{:?}", "r".repeat(300))),
     );
     run_fails(&[&good, &long], &out, &["long.ron", "outputs.xlsx", "at most 200"]);
@@ -124,8 +106,8 @@ fn with_several_scenes_nothing_is_written_unless_every_output_name_is_good() {
 #[test]
 fn two_scenes_with_one_stem_are_refused_naming_both() {
     let dir = tempfile::tempdir().unwrap();
-    let a = write(&dir.path().join("a/q.ron"), &tiny("a"));
-    let b = write(&dir.path().join("b/q.ron"), &tiny("b"));
+    let a = write_scene(dir.path(), "a/q.ron", &tiny("a"));
+    let b = write_scene(dir.path(), "b/q.ron", &tiny("b"));
     let out = dir.path().join("out");
     run_fails(
         &[&a, &b],
@@ -138,8 +120,8 @@ fn two_scenes_with_one_stem_are_refused_naming_both() {
 #[test]
 fn render_and_animate_write_through_links_and_refuse_fifos_folders_and_dangling_links() {
     let dir = tempfile::tempdir().unwrap();
-    let scene = write(&dir.path().join("s.ron"), &tiny("s"));
-    let real = write(&dir.path().join("real.html"), "old");
+    let scene = write_scene(dir.path(), "s.ron", &tiny("s"));
+    let real = write_scene(dir.path(), "real.html", "old");
     let link = dir.path().join("link.html");
     std::os::unix::fs::symlink(&real, &link).unwrap();
     cargo_bin_cmd!("benchdragon")
@@ -183,16 +165,16 @@ fn render_and_animate_write_through_links_and_refuse_fifos_folders_and_dangling_
 #[test]
 fn an_output_folder_that_the_tool_did_not_write_is_not_replaced() {
     let dir = tempfile::tempdir().unwrap();
-    let scene = write(&dir.path().join("s.ron"), &tiny("s"));
+    let scene = write_scene(dir.path(), "s.ron", &tiny("s"));
     let out = dir.path().join("out");
     let elsewhere = dir.path().join("elsewhere");
-    write(&elsewhere.join("precious.txt"), "keep");
+    write_scene(&elsewhere, "precious.txt", "keep");
     std::fs::create_dir_all(&out).unwrap();
     std::os::unix::fs::symlink(&elsewhere, out.join("s")).unwrap();
     run_fails(&[&scene], &out, &["is a symbolic link, not an output folder"]);
     assert!(out.join("s").symlink_metadata().unwrap().file_type().is_symlink());
     std::fs::remove_file(out.join("s")).unwrap();
-    write(&out.join("s/sub/precious.txt"), "keep");
+    write_scene(&out, "s/sub/precious.txt", "keep");
     run_fails(
         &[&scene],
         &out,
@@ -243,9 +225,9 @@ fn a_run_killed_during_the_swap_leaves_a_whole_folder_and_the_next_run_cleans_up
     let dir = tempfile::tempdir().unwrap();
     let scene = dir.path().join("s.ron");
     let out = dir.path().join("out");
-    write(&scene, &tiny("old"));
+    write_scene(dir.path(), "s.ron", &tiny("old"));
     run_ok(&[&scene], &out);
-    write(&scene, &tiny("new"));
+    write_scene(dir.path(), "s.ron", &tiny("new"));
     let spawn = || {
         Command::new(env!("CARGO_BIN_EXE_benchdragon"))
             .args(["run", scene.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"])
@@ -291,7 +273,7 @@ fn a_run_killed_during_the_swap_leaves_a_whole_folder_and_the_next_run_cleans_up
 fn runs_into_one_output_folder_at_the_same_time_take_turns_and_all_succeed() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out");
-    let scene = write(&dir.path().join("s.ron"), &tiny("s"));
+    let scene = write_scene(dir.path(), "s.ron", &tiny("s"));
     for round in 0..3 {
         let children: Vec<_> = (0..6)
             .map(|_| {

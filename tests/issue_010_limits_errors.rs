@@ -17,28 +17,14 @@
 //! for minutes or hours, and the test must fail, not hang.
 
 use assert_cmd::cargo::cargo_bin_cmd;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Duration;
+
+mod common;
+use common::{write_scene, TINY};
 
 /// A guard against runs that never end; far above what the checks take.
 const GUARD: Duration = Duration::from_secs(30);
-
-/// A small dragon (5 boards), 11 samples: runs in milliseconds.
-const TINY: &str = r#"Scene(
-    name: "tiny",
-    dragon: Standard(body_count: 3),
-    path: Spiral(pitch: 0.55),
-    head: (speed: 1.0, start: Turn(16.0)),
-    time: (start: 0.0, end: 10.0, step: 1.0),
-    study: Trajectory(report_times: [0.0, 10.0]),
-    outputs: (trajectory_csv: true),
-)"#;
-
-fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p
-}
 
 /// Runs the binary with `args` and expects it to fail, with no panic, every
 /// needle in stderr and none of `absent`; returns stderr.
@@ -69,12 +55,21 @@ fn s(p: &Path) -> &str {
     p.to_str().unwrap()
 }
 
+/// `benchdragon run SCENE --out OUT -q`, expected to succeed.
+fn run_ok(scene: &Path, out: &Path) {
+    cargo_bin_cmd!("benchdragon")
+        .args(["run", s(scene), "--out", s(out), "-q"])
+        .timeout(GUARD)
+        .assert()
+        .success();
+}
+
 #[test]
 fn a_scene_file_past_the_size_cap_is_refused_naming_the_file_and_the_cap() {
     let dir = tempfile::tempdir().unwrap();
     // A valid scene padded with 17 MiB of spaces: RON would parse it.
     let padded = format!("{TINY}{}", " ".repeat(17 * 1024 * 1024));
-    let big = write(dir.path(), "big.ron", &padded);
+    let big = write_scene(dir.path(), "big.ron", &padded);
     let out = dir.path().join("out");
     fails(&["run", s(&big), "--out", s(&out)], &["big.ron", "16 MiB"], &[]);
     fails(
@@ -89,7 +84,7 @@ fn a_scene_file_past_the_size_cap_is_refused_naming_the_file_and_the_cap() {
 #[test]
 fn a_sweep_grid_past_the_cap_is_refused_before_any_point_runs() {
     let dir = tempfile::tempdir().unwrap();
-    let scene = write(dir.path(), "tiny.ron", TINY);
+    let scene = write_scene(dir.path(), "tiny.ron", TINY);
     let out = dir.path().join("out");
     // 400 × 400 = 160,000 points: each --set alone is allowed.
     fails(
@@ -129,8 +124,8 @@ fn an_engine_run_past_the_step_cap_is_refused_at_once_naming_engine_step_hz() {
         .replace("end: 10.0", "end: 2.0")
         .replace("[0.0, 10.0]", "[0.0, 2.0]")
         .replace("outputs:", "engine: (step_hz: 1e7),\n    outputs:");
-    let heavy = write(dir.path(), "heavy.ron", &heavy);
-    let light = write(dir.path(), "light.ron", TINY);
+    let heavy = write_scene(dir.path(), "heavy.ron", &heavy);
+    let light = write_scene(dir.path(), "light.ron", TINY);
     let out = dir.path().join("out");
     let needles = [
         "heavy.ron:",
@@ -159,7 +154,7 @@ fn an_engine_run_past_the_step_cap_is_refused_at_once_naming_engine_step_hz() {
         .replace("[0.0, 10.0]", "[0.0, 2.0]")
         .replace("body_count: 3", "body_count: 221")
         .replace("outputs:", "engine: (step_hz: 1e6),\n    outputs:");
-    let contest = write(dir.path(), "contest.ron", &contest);
+    let contest = write_scene(dir.path(), "contest.ron", &contest);
     fails(
         &["run", s(&contest), "--model", "engine", "--out", s(&out)],
         &["field `engine.step_hz`", "223 boards", "board-steps"],
@@ -170,7 +165,7 @@ fn an_engine_run_past_the_step_cap_is_refused_at_once_naming_engine_step_hz() {
 #[test]
 fn set_errors_name_the_set_argument_not_a_scene_line() {
     let dir = tempfile::tempdir().unwrap();
-    let scene = write(dir.path(), "tiny.ron", TINY);
+    let scene = write_scene(dir.path(), "tiny.ron", TINY);
     let out = dir.path().join("out");
     for (set, needle) in [
         (
@@ -195,10 +190,10 @@ fn set_errors_name_the_set_argument_not_a_scene_line() {
         );
     }
     // A field no --set touched keeps its line, and the grid point is added.
-    let bad = write(dir.path(), "bad.ron", &TINY.replace("speed: 1.0", "speed: -1.0"));
+    let bad = write_scene(dir.path(), "bad.ron", &TINY.replace("speed: 1.0", "speed: -1.0"));
     fails(
         &["sweep", s(&bad), "--set", "path.pitch=0.5", "--out", s(&out)],
-        &["bad.ron:5: field `head.speed`", "(at path.pitch=0.5)"],
+        &["bad.ron:6: field `head.speed`", "(at path.pitch=0.5)"],
         &[],
     );
 }
@@ -206,13 +201,9 @@ fn set_errors_name_the_set_argument_not_a_scene_line() {
 #[test]
 fn a_scene_saved_with_a_byte_order_mark_runs() {
     let dir = tempfile::tempdir().unwrap();
-    let scene = write(dir.path(), "bom.ron", &format!("\u{feff}{TINY}"));
+    let scene = write_scene(dir.path(), "bom.ron", &format!("\u{feff}{TINY}"));
     let out = dir.path().join("out");
-    cargo_bin_cmd!("benchdragon")
-        .args(["run", s(&scene), "--out", s(&out), "-q"])
-        .timeout(GUARD)
-        .assert()
-        .success();
+    run_ok(&scene, &out);
     assert!(out.join("bom/trajectory.csv").is_file());
 }
 
@@ -220,13 +211,13 @@ fn a_scene_saved_with_a_byte_order_mark_runs() {
 fn numbers_in_errors_are_short_and_io_reasons_appear_once() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out");
-    let scene = write(dir.path(), "fast.ron", &TINY.replace("speed: 1.0", "speed: -1e300"));
+    let scene = write_scene(dir.path(), "fast.ron", &TINY.replace("speed: 1.0", "speed: -1e300"));
     fails(
         &["run", s(&scene), "--out", s(&out)],
         &["got -1e300"],
         &["00000000000000000000"],
     );
-    let scene = write(dir.path(), "slow.ron", &TINY.replace("speed: 1.0", "speed: -5e-324"));
+    let scene = write_scene(dir.path(), "slow.ron", &TINY.replace("speed: 1.0", "speed: -5e-324"));
     fails(
         &["run", s(&scene), "--out", s(&out)],
         &["got -5e-324"],
@@ -243,8 +234,8 @@ fn numbers_in_errors_are_short_and_io_reasons_appear_once() {
 #[test]
 fn an_out_that_is_a_regular_file_says_so() {
     let dir = tempfile::tempdir().unwrap();
-    let scene = write(dir.path(), "tiny.ron", TINY);
-    let file = write(dir.path(), "file", "the user's file");
+    let scene = write_scene(dir.path(), "tiny.ron", TINY);
+    let file = write_scene(dir.path(), "file", "the user's file");
     for sub in ["run", "compare"] {
         fails(
             &[sub, s(&scene), "--out", s(&file)],
@@ -263,7 +254,7 @@ fn an_out_that_is_a_regular_file_says_so() {
 #[test]
 fn render_at_a_time_that_is_not_in_the_span_names_the_at_flag() {
     let dir = tempfile::tempdir().unwrap();
-    let scene = write(dir.path(), "tiny.ron", TINY);
+    let scene = write_scene(dir.path(), "tiny.ron", TINY);
     let pic = dir.path().join("p.svg");
     for at in ["NaN", "inf", "-1", "10.5", "1e300"] {
         let at = format!("--at={at}");
@@ -284,17 +275,13 @@ fn render_at_a_time_that_is_not_in_the_span_names_the_at_flag() {
 #[test]
 fn report_times_are_sorted_and_each_given_once_and_none_is_dropped() {
     let dir = tempfile::tempdir().unwrap();
-    let scene = write(
+    let scene = write_scene(
         dir.path(),
         "times.ron",
         &TINY.replace("report_times: [0.0, 10.0]", "report_times: [10.0, 0.0, 3.5, 3.5, 10.0]"),
     );
     let out = dir.path().join("out");
-    cargo_bin_cmd!("benchdragon")
-        .args(["run", s(&scene), "--out", s(&out), "-q"])
-        .timeout(GUARD)
-        .assert()
-        .success();
+    run_ok(&scene, &out);
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("times/summary.json")).unwrap()).unwrap();
     let rows = v["report"].as_array().unwrap();
