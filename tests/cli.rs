@@ -5,7 +5,6 @@
 use assert_cmd::cargo::cargo_bin_cmd;
 use calamine::{open_workbook, Data, Reader, Xlsx};
 use predicates::prelude::*;
-use std::path::Path;
 
 mod common;
 use common::{write_scene, TINY};

@@ -65,7 +65,7 @@ fn stems_that_leave_the_output_folder_are_refused_and_nothing_outside_is_touched
     std::fs::create_dir_all(out.join("older")).unwrap();
     // `...ron` has the stem `..`, `..ron` the stem `.`.
     for (file, stem) in [("...ron", "\"..\""), ("..ron", "\".\"")] {
-        let scene = write_scene(dir.path(), &file, &tiny("x"));
+        let scene = write_scene(dir.path(), file, &tiny("x"));
         run_fails(&[&scene], &out, &[stem, "`.` or `..`"]);
         assert_eq!(
             std::fs::read_to_string(work.join("keep.txt")).unwrap(),
