@@ -168,11 +168,24 @@ fn engine_with_bar(
     result
 }
 
-/// An error as the binary prints it: its whole chain of causes (`{:#}`),
-/// with numbers of more than 20 digits in exponent form
+/// An error as the binary prints it: its chain of causes joined by `: `
+/// (as anyhow's `{:#}`), less any cause whose text the message before it
+/// already ends with (an I/O error whose reason is part of its message and
+/// also its source), with numbers of more than 20 digits in exponent form
 /// ([`readable_numbers`]), wherever the message was formatted.
 pub fn error_message(e: &anyhow::Error) -> String {
-    readable_numbers(&format!("{e:#}"))
+    let mut text = String::new();
+    for cause in e.chain() {
+        let m = cause.to_string();
+        if !text.is_empty() && text.ends_with(&m) {
+            continue;
+        }
+        if !text.is_empty() {
+            text.push_str(": ");
+        }
+        text.push_str(&m);
+    }
+    readable_numbers(&text)
 }
 
 /// Runs the command line; errors carry their context for `main` to print.
@@ -440,5 +453,28 @@ pub fn run() -> anyhow::Result<()> {
             }
             Ok(())
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Debug, thiserror::Error)]
+    #[error("scratch.png: {source}")]
+    struct Repeats {
+        source: std::io::Error,
+    }
+
+    #[test]
+    fn a_reason_already_in_the_message_is_not_repeated() {
+        let io = std::io::Error::new(std::io::ErrorKind::NotFound, "No such file or directory (os error 2)");
+        let e = anyhow::Error::new(Repeats { source: io }).context("drawing the pictures");
+        assert_eq!(
+            error_message(&e),
+            "drawing the pictures: scratch.png: No such file or directory (os error 2)"
+        );
+        let e = anyhow::anyhow!("pitch {} m", 1e300).context("--set path.pitch");
+        assert_eq!(error_message(&e), "--set path.pitch: pitch 1e300 m");
     }
 }

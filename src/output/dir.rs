@@ -230,7 +230,7 @@ pub fn write_reports(out: &Path, reports: &[ReportFolder]) -> Result<Vec<PathBuf
     }
     check_out_folder(out)?;
     std::fs::create_dir_all(out).map_err(io(out))?;
-    let _lock = lock(out)?;
+    let _lock = lock(out, LOCK_WAIT)?;
     for (name, _) in reports {
         recover(out, name)?;
         check_replaceable(&out.join(name))?;
@@ -440,9 +440,10 @@ fn is_suffix(s: &str) -> bool {
     s.len() == 6 && s.bytes().all(|b| b.is_ascii_alphanumeric())
 }
 
-/// The advisory lock on `out`, held until dropped.
+/// The advisory lock on `out`, held until dropped; waits up to `wait` for
+/// another holder.
 #[cfg(unix)]
-fn lock(out: &Path) -> Result<std::fs::File, OutputError> {
+fn lock(out: &Path, wait: Duration) -> Result<std::fs::File, OutputError> {
     use rustix::fs::{flock, FlockOperation};
     use std::os::unix::fs::OpenOptionsExt as _;
     let path = out.join(LOCK_FILE);
@@ -453,7 +454,7 @@ fn lock(out: &Path) -> Result<std::fs::File, OutputError> {
         .custom_flags(rustix::fs::OFlags::NOFOLLOW.bits() as i32)
         .open(&path)
         .map_err(io(&path))?;
-    let until = std::time::Instant::now() + LOCK_WAIT;
+    let until = std::time::Instant::now() + wait;
     loop {
         match flock(&file, FlockOperation::NonBlockingLockExclusive) {
             Ok(()) => return Ok(file),
@@ -473,7 +474,7 @@ fn lock(out: &Path) -> Result<std::fs::File, OutputError> {
 /// No advisory lock where `flock` is missing: runs into one folder must not
 /// overlap there.
 #[cfg(not(unix))]
-fn lock(_out: &Path) -> Result<(), OutputError> {
+fn lock(_out: &Path, _wait: Duration) -> Result<(), OutputError> {
     Ok(())
 }
 
@@ -521,6 +522,21 @@ mod tests {
             .collect();
         left.sort();
         assert_eq!(left, [".benchdragon.lock", ".t.partial-AbC123", "s"]);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_held_lock_makes_the_next_writer_wait_then_say_who_holds_the_folder() {
+        let out = tempfile::tempdir().unwrap();
+        let held = lock(out.path(), LOCK_WAIT).unwrap();
+        let e = lock(out.path(), Duration::from_millis(50)).unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("another benchdragon run is writing into this folder"),
+            "{e}"
+        );
+        drop(held);
+        lock(out.path(), Duration::from_millis(50)).unwrap();
     }
 
     #[test]
