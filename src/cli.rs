@@ -4,8 +4,8 @@
 use crate::analytic::{AnalyticModel, HeadMotion};
 use crate::compare::{compare_states, comparison_csv};
 use crate::output::{
-    animation_html, dragon_picture, error_plot, human_summary, report_animation, report_files, report_pictures,
-    summary_json, write_file_atomic, write_report, Animation, AnimationModel, DragonPicture, ImageFormat,
+    animation_html, dragon_picture, error_plot, human_summary, report_animation, scene_files, summary_json,
+    write_file_atomic, write_report, Animation, AnimationModel, DragonPicture, FileOptions, ImageFormat,
     DEFAULT_PICTURE_SIZE,
 };
 use crate::run::{run_analytic, run_engine_with_progress};
@@ -198,20 +198,13 @@ pub fn run() -> anyhow::Result<()> {
                     }
                     Model::Engine => engine_with_bar(scene, quiet)?.0,
                 };
-                let mut files = report_files(&report, labels.unwrap_or(report.outputs.labels))
-                    .with_context(|| format!("preparing the output of {}", scene.file))?;
-                let drawable = !report.states.is_empty();
-                if let Some(format) = pictures.or(report.outputs.pictures).filter(|_| drawable) {
-                    files.extend(
-                        report_pictures(&report, Some(scene.path.as_ref()), format)
-                            .with_context(|| format!("drawing the pictures of {}", scene.file))?,
-                    );
-                }
-                if (animate || report.outputs.animation) && drawable {
-                    let html = report_animation(&report, Some(scene.path.as_ref()))
-                        .with_context(|| format!("making the animation of {}", scene.file))?;
-                    files.push(("animation.html".to_string(), html.into_bytes()));
-                }
+                let options = FileOptions {
+                    labels: labels.unwrap_or(report.outputs.labels),
+                    pictures: pictures.or(report.outputs.pictures),
+                    animation: animate || report.outputs.animation,
+                };
+                let files = scene_files(&report, Some(scene.path.as_ref()), options)
+                    .with_context(|| format!("writing the output of {}", scene.file))?;
                 outputs.push((report, files));
             }
             for (report, files) in &outputs {

@@ -32,18 +32,28 @@ fn io(path: &Path) -> impl FnOnce(std::io::Error) -> OutputError + '_ {
     }
 }
 
-/// The files of a report as (name, bytes).
+/// The files of a report as (name, bytes): `trajectory.csv`, the workbook,
+/// the study's own files and `summary.json`. The table and the workbook,
+/// the two large ones, are made at the same time on two cores.
 pub fn report_files(report: &Report, labels: Labels) -> Result<Vec<(String, Vec<u8>)>, OutputError> {
+    let (csv, workbook) = rayon::join(
+        || report.outputs.trajectory_csv.then(|| trajectory_csv(report)),
+        || {
+            report.outputs.xlsx.as_ref().map(|stem| {
+                let bytes = match &report.contact {
+                    Some(c) => contact_workbook(&report.dragon, &c.state, labels, report.outputs.xlsx_decimals),
+                    None => trajectory_workbook(report, labels),
+                };
+                bytes.map(|b| (format!("{stem}.xlsx"), b))
+            })
+        },
+    );
     let mut files = Vec::new();
-    if report.outputs.trajectory_csv {
-        files.push(("trajectory.csv".to_string(), trajectory_csv(report)?));
+    if let Some(csv) = csv {
+        files.push(("trajectory.csv".to_string(), csv));
     }
-    if let Some(stem) = &report.outputs.xlsx {
-        let bytes = match &report.contact {
-            Some(c) => contact_workbook(&report.dragon, &c.state, labels)?,
-            None => trajectory_workbook(report, labels)?,
-        };
-        files.push((format!("{stem}.xlsx"), bytes));
+    if let Some(workbook) = workbook {
+        files.push(workbook?);
     }
     files.extend(report.extra_files.iter().cloned());
     let mut json = serde_json::to_vec_pretty(&summary_json(report)).expect("JSON values always serialise");

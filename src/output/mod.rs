@@ -6,6 +6,7 @@
 mod animate;
 mod csv;
 mod dir;
+mod files;
 mod plot;
 mod plot_dragon;
 mod plot_heatmap;
@@ -22,6 +23,7 @@ pub use self::animate::{
 };
 pub use self::csv::trajectory_csv;
 pub use self::dir::{report_files, write_file_atomic, write_report, OutputError};
+pub use self::files::{scene_files, FileOptions, FilesError};
 pub use self::plot::{ImageFormat, PlotError, DEFAULT_PICTURE_SIZE};
 pub use self::plot_dragon::{dragon_picture, DragonPicture, HIGHLIGHT_FILL};
 pub use self::plot_heatmap::{speed_heatmap, LEVELS};

@@ -1,13 +1,34 @@
 //! The contest's workbooks: `result1`/`result4` (positions and speeds
 //! sheets, a column per sample) and `result2` (one sheet at the contact).
 //!
-//! Values are written at full precision and shown with six decimals.
+//! Labels match the contest's templates (附件1/2/4.xlsx) byte for byte,
+//! including their two spaces in `第1节龙身  (m/s)` and `龙尾  (m/s)`
+//! (`tests/xlsx_templates.rs` checks them against a copy of the templates'
+//! labels). Values are rounded to `outputs.xlsx_decimals` (default six, a
+//! micrometre, as the templates ask; `None` keeps full precision) and shown
+//! with six decimals.
+//!
+//! Speed: the numbers dominate a workbook (135,000 cells for question 1). A
+//! column format rather than a format per cell spares hashing the format at
+//! every cell; numbers are formatted by `zmij` (rust_xlsxwriter's feature);
+//! six decimals halve the XML to compress; and the zip container is
+//! deflated at level 1, which on these sheets costs a quarter of level 6's
+//! time for a file about a fifth larger. The creation time stored in the
+//! file is fixed, so that reruns are byte-identical.
 
 use super::Report;
 use crate::chain::ChainState;
 use crate::dragon::DragonSpec;
 use crate::scene::Labels;
-use rust_xlsxwriter::{Format, Workbook, XlsxError};
+use rust_xlsxwriter::{ColNum, DocProperties, ExcelDateTime, Format, Workbook, Worksheet, XlsxError};
+
+/// The zip container's deflate level (1 fastest … 9 smallest; the crate's
+/// default is 6).
+const ZIP_LEVEL: u8 = 1;
+
+/// The creation time written into every workbook: fixed, so that the same
+/// run gives the same bytes (the contest's day, 2024-09-05).
+const CREATED: (u16, u8, u8) = (2024, 9, 5);
 
 fn name(dragon: &DragonSpec, labels: Labels, h: usize) -> String {
     match labels {
@@ -24,77 +45,170 @@ fn position_label(dragon: &DragonSpec, labels: Labels, h: usize, axis: &str) -> 
     }
 }
 
+/// Label of a speed row: "body 1 (m/s)", or the template's "第1节龙身  (m/s)":
+/// its body and tail rows have two spaces before the unit, the head and the
+/// tail's rear handle one.
+fn speed_label(dragon: &DragonSpec, labels: Labels, h: usize) -> String {
+    let gap = match labels {
+        Labels::Zh if h > 0 && h + 1 < dragon.handle_count() => "  ",
+        _ => " ",
+    };
+    format!("{}{gap}(m/s)", name(dragon, labels, h))
+}
+
 /// Column header of a sample: "0 s", "-100 s", "0.5 s".
 fn time_label(t: f64) -> String {
     format!("{t} s")
 }
 
+/// `x` rounded to `decimals` (or unchanged for `None`). A value too large
+/// for the scaling to be exact is left as it is.
+fn rounded(x: f64, decimals: Option<u8>) -> f64 {
+    match decimals {
+        Some(d) => {
+            let scale = 10f64.powi(i32::from(d));
+            let r = (x * scale).round() / scale;
+            if r.is_finite() {
+                r
+            } else {
+                x
+            }
+        }
+        None => x,
+    }
+}
+
+/// A new workbook with the fixed creation time and the fast zip level.
+fn workbook() -> Result<Workbook, XlsxError> {
+    let mut wb = Workbook::new();
+    let (y, m, d) = CREATED;
+    let created = ExcelDateTime::from_ymd(y, m, d)?;
+    wb.set_properties(&DocProperties::new().set_creation_datetime(&created));
+    wb.set_zip_compression_level(ZIP_LEVEL);
+    Ok(wb)
+}
+
+/// The six-decimal display format.
+fn number_format() -> Format {
+    Format::new().set_num_format("0.000000")
+}
+
+/// One sheet of a trajectory workbook: a header of times, a label per row
+/// and a number per (row, sample), given by `value(sample, row)`.
+fn sample_sheet(
+    ws: &mut Worksheet,
+    name: &str,
+    report: &Report,
+    labels: &[String],
+    decimals: Option<u8>,
+    value: impl Fn(&ChainState, usize) -> f64,
+) -> Result<(), XlsxError> {
+    ws.set_name(name)?;
+    let num = number_format();
+    for (c, st) in report.states.iter().enumerate() {
+        let col = c as ColNum + 1;
+        ws.set_column_format(col, &num)?;
+        ws.write_string(0, col, time_label(st.t))?;
+    }
+    for (r, label) in labels.iter().enumerate() {
+        let row = r as u32 + 1;
+        ws.write_string(row, 0, label)?;
+        for (c, st) in report.states.iter().enumerate() {
+            ws.write_number(row, c as ColNum + 1, rounded(value(st, r), decimals))?;
+        }
+    }
+    ws.set_column_width(0, 22)?;
+    Ok(())
+}
+
 /// The positions-and-speeds workbook of a trajectory, as xlsx bytes.
 pub fn trajectory_workbook(report: &Report, labels: Labels) -> Result<Vec<u8>, XlsxError> {
-    let mut wb = Workbook::new();
-    let num = Format::new().set_num_format("0.000000");
+    let mut wb = workbook()?;
     let dragon = &report.dragon;
+    let decimals = report.outputs.xlsx_decimals;
     let (pos_name, speed_name) = match labels {
         Labels::En => ("positions", "speeds"),
         Labels::Zh => ("位置", "速度"),
     };
     let n = dragon.handle_count();
-    {
-        let ws = wb.add_worksheet();
-        ws.set_name(pos_name)?;
-        for (c, st) in report.states.iter().enumerate() {
-            ws.write_string(0, c as u16 + 1, time_label(st.t))?;
+    let pos_labels: Vec<String> = (0..n)
+        .flat_map(|h| {
+            [
+                position_label(dragon, labels, h, "x"),
+                position_label(dragon, labels, h, "y"),
+            ]
+        })
+        .collect();
+    sample_sheet(wb.add_worksheet(), pos_name, report, &pos_labels, decimals, |st, r| {
+        let p = st.position[r / 2];
+        if r % 2 == 0 {
+            p.x
+        } else {
+            p.y
         }
-        for h in 0..n {
-            ws.write_string(1 + 2 * h as u32, 0, position_label(dragon, labels, h, "x"))?;
-            ws.write_string(2 + 2 * h as u32, 0, position_label(dragon, labels, h, "y"))?;
-        }
-        for (c, st) in report.states.iter().enumerate() {
-            for h in 0..n {
-                ws.write_number_with_format(1 + 2 * h as u32, c as u16 + 1, st.position[h].x, &num)?;
-                ws.write_number_with_format(2 + 2 * h as u32, c as u16 + 1, st.position[h].y, &num)?;
-            }
-        }
-        ws.set_column_width(0, 22)?;
-    }
-    {
-        let ws = wb.add_worksheet();
-        ws.set_name(speed_name)?;
-        for (c, st) in report.states.iter().enumerate() {
-            ws.write_string(0, c as u16 + 1, time_label(st.t))?;
-        }
-        for h in 0..n {
-            ws.write_string(1 + h as u32, 0, format!("{} (m/s)", name(dragon, labels, h)))?;
-        }
-        for (c, st) in report.states.iter().enumerate() {
-            for h in 0..n {
-                ws.write_number_with_format(1 + h as u32, c as u16 + 1, st.speed[h], &num)?;
-            }
-        }
-        ws.set_column_width(0, 22)?;
-    }
+    })?;
+    let speed_labels: Vec<String> = (0..n).map(|h| speed_label(dragon, labels, h)).collect();
+    sample_sheet(
+        wb.add_worksheet(),
+        speed_name,
+        report,
+        &speed_labels,
+        decimals,
+        |st, r| st.speed[r],
+    )?;
     wb.save_to_buffer()
 }
 
-/// The one-sheet workbook of all handles at one instant (`result2`).
-pub fn contact_workbook(dragon: &DragonSpec, state: &ChainState, labels: Labels) -> Result<Vec<u8>, XlsxError> {
-    let mut wb = Workbook::new();
-    let num = Format::new().set_num_format("0.000000");
+/// The one-sheet workbook of all handles at one instant (`result2`), its
+/// numbers rounded to `decimals`.
+pub fn contact_workbook(
+    dragon: &DragonSpec,
+    state: &ChainState,
+    labels: Labels,
+    decimals: Option<u8>,
+) -> Result<Vec<u8>, XlsxError> {
+    let mut wb = workbook()?;
     let heads = match labels {
         Labels::En => ["x (m)", "y (m)", "speed (m/s)"],
         Labels::Zh => ["横坐标x (m)", "纵坐标y (m)", "速度 (m/s)"],
     };
     let ws = wb.add_worksheet();
+    let num = number_format();
     for (c, h) in heads.iter().enumerate() {
-        ws.write_string(0, c as u16 + 1, *h)?;
+        ws.set_column_format(c as ColNum + 1, &num)?;
+        ws.write_string(0, c as ColNum + 1, *h)?;
     }
     for h in 0..state.len() {
         let r = 1 + h as u32;
         ws.write_string(r, 0, name(dragon, labels, h))?;
-        ws.write_number_with_format(r, 1, state.position[h].x, &num)?;
-        ws.write_number_with_format(r, 2, state.position[h].y, &num)?;
-        ws.write_number_with_format(r, 3, state.speed[h], &num)?;
+        ws.write_number(r, 1, rounded(state.position[h].x, decimals))?;
+        ws.write_number(r, 2, rounded(state.position[h].y, decimals))?;
+        ws.write_number(r, 3, rounded(state.speed[h], decimals))?;
     }
     ws.set_column_width(0, 16)?;
     wb.save_to_buffer()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rounding_keeps_six_decimals_and_leaves_full_precision_alone() {
+        assert_eq!(rounded(5.799_208_7, Some(6)), 5.799_209);
+        assert_eq!(rounded(-4.084_887_4, Some(6)), -4.084_887);
+        assert_eq!(rounded(1.0 / 3.0, None), 1.0 / 3.0);
+        // Too large to scale: unchanged rather than infinite.
+        assert_eq!(rounded(1e300, Some(12)), 1e300);
+    }
+
+    #[test]
+    fn speed_labels_have_the_templates_spaces() {
+        let d = DragonSpec::contest();
+        assert_eq!(speed_label(&d, Labels::Zh, 0), "龙头 (m/s)");
+        assert_eq!(speed_label(&d, Labels::Zh, 1), "第1节龙身  (m/s)");
+        assert_eq!(speed_label(&d, Labels::Zh, 222), "龙尾  (m/s)");
+        assert_eq!(speed_label(&d, Labels::Zh, 223), "龙尾（后） (m/s)");
+        assert_eq!(speed_label(&d, Labels::En, 1), "body 1 (m/s)");
+    }
 }

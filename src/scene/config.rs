@@ -397,6 +397,12 @@ pub struct OutputConfig {
     /// Label language of the workbook (default: `En`; `--labels` overrides).
     #[serde(default)]
     pub labels: Labels,
+    /// Decimals of the numbers stored in the workbook (default: `Some(6)`,
+    /// the contest template's, a micrometre; `None` stores full double
+    /// precision, as `trajectory.csv` has it to 12 decimals). Values are
+    /// rounded to this many decimals and shown with six.
+    #[serde(default = "default_xlsx_decimals")]
+    pub xlsx_decimals: Option<u8>,
     /// Draw pictures in this format, `Svg` or `Png`: the dragon at the start
     /// and at the end or first contact, trajectories and speeds (default: none).
     #[serde(default)]
@@ -411,12 +417,17 @@ fn default_true() -> bool {
     true
 }
 
+fn default_xlsx_decimals() -> Option<u8> {
+    Some(6)
+}
+
 impl Default for OutputConfig {
     fn default() -> Self {
         Self {
             trajectory_csv: true,
             xlsx: None,
             labels: Labels::En,
+            xlsx_decimals: default_xlsx_decimals(),
             pictures: None,
             animation: false,
         }

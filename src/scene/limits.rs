@@ -14,6 +14,11 @@ pub(crate) type Problem = (&'static str, String);
 /// Columns of an xlsx worksheet; the first holds the row labels.
 pub const XLSX_MAX_COLUMNS: usize = 16_384;
 
+/// Most decimals a workbook may store (`outputs.xlsx_decimals`): as many as
+/// `trajectory.csv` writes; beyond them a double no longer holds the digits
+/// of coordinates of metres.
+pub const MAX_XLSX_DECIMALS: u8 = 12;
+
 /// Largest `|q|·|dP/dq| + |P|` (m) per metre of board spacing: above it the
 /// rounding of a handle's path parameter and position (2.2e-16 relative)
 /// moves the handle by more than 1e-10 m per metre of spacing, and chords

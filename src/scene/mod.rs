@@ -12,7 +12,8 @@ pub use self::config::{
     StudyConfig, TimeConfig,
 };
 pub use self::limits::{
-    MAX_ENGINE_STEPS, MAX_PATH_SCALE, MAX_RK4_STEPS, MAX_SCURVE_SIZE, MIN_ENTRY_RADIUS, XLSX_MAX_COLUMNS,
+    MAX_ENGINE_STEPS, MAX_PATH_SCALE, MAX_RK4_STEPS, MAX_SCURVE_SIZE, MAX_XLSX_DECIMALS, MIN_ENTRY_RADIUS,
+    XLSX_MAX_COLUMNS,
 };
 pub use self::locate::locate_field;
 pub use self::overrides::{apply_overrides, parse_set, Override};

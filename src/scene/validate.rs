@@ -399,6 +399,18 @@ impl Checker<'_> {
             }
             self.limit(limits::xlsx_columns(times.len()))?;
         }
+        if let Some(d) = c.outputs.xlsx_decimals {
+            if d > limits::MAX_XLSX_DECIMALS {
+                return Err(self.err(
+                    "outputs.xlsx_decimals",
+                    format!(
+                        "{d} decimals is more than a double holds for metres (at most {}); \
+                         use None for full precision",
+                        limits::MAX_XLSX_DECIMALS
+                    ),
+                ));
+            }
+        }
         let stem = FsPath::new(self.file)
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
