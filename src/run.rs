@@ -13,6 +13,8 @@ use crate::scene::{Scene, SceneError, Study, MAX_ENGINE_STEPS};
 use crate::studies::{max_head_speed, min_pitch, shortening_study, StudyError};
 use serde_json::json;
 
+mod pictures;
+
 /// The scene's head motion over its time span (both models use it).
 pub fn head_motion(scene: &Scene) -> HeadMotion {
     HeadMotion::new(
@@ -53,6 +55,7 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
                 report.rows.extend(rows_at(scene, &st));
             }
             scurve_figures(scene, &mut report);
+            let mut study_done = None;
             if let Some(opts) = shortening {
                 let study = shortening_study(&scene.dragon, opts).map_err(|e| study_error(scene, e))?;
                 let rows: Vec<_> = study
@@ -81,7 +84,9 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
                 let mut md = study.markdown();
                 md.push_str(&format!("\n{}\n", study.conclusion));
                 report.extra_files.push(("shortening.md".into(), md.into_bytes()));
+                study_done = Some(study);
             }
+            report.study_plot = pictures::turnaround_plot(scene, &report.states, study_done.as_ref())?;
         }
         Study::MinPitch { options } => {
             let r = min_pitch(&scene.dragon, options).map_err(|e| study_error(scene, e))?;
@@ -115,6 +120,7 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
                 ));
             }
             report.extra_files.push(("scan.csv".into(), csv.into_bytes()));
+            report.study_plot = Some(pictures::min_pitch_plot(scene, options, &r)?);
         }
         Study::MaxHeadSpeed { options } => {
             let sc = scene
@@ -139,6 +145,7 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
                 json!({"ratio": r.grid_peak.0, "time": r.grid_peak.1, "handle": r.grid_peak.2}),
             ));
             report.figures.push(("speed_limit".into(), json!(options.speed_limit)));
+            report.study_plot = Some(pictures::speed_limit_plot(scene, &path, options, &r)?);
         }
         Study::FirstContact { .. } => {
             let opts = ContactOptions {

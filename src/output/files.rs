@@ -37,14 +37,14 @@ pub enum FilesError {
 
 /// Every file of `report` as (name, bytes), in a fixed order: the data files
 /// of [`report_files`], then the pictures, then `animation.html`. Pictures
-/// and the page are drawn only for a report with samples; `path` is drawn
-/// behind the dragon when given.
+/// are drawn for a report with samples or study pictures, the page only for
+/// one with samples; `path` is drawn behind the dragon when given.
 pub fn scene_files(
     report: &Report,
     path: Option<&dyn Path>,
     options: FileOptions,
 ) -> Result<Vec<(String, Vec<u8>)>, FilesError> {
-    let drawable = !report.states.is_empty();
+    let drawable = !report.states.is_empty() || report.study_plot.is_some();
     let (data, (pictures, animation)) = rayon::join(
         || report_files(report, options.labels),
         || {
@@ -55,7 +55,7 @@ pub fn scene_files(
                         .filter(|_| drawable)
                         .map(|f| report_pictures(report, path, f))
                 },
-                || (options.animation && drawable).then(|| report_animation(report, path)),
+                || (options.animation && !report.states.is_empty()).then(|| report_animation(report, path)),
             )
         },
     );

@@ -241,6 +241,7 @@ pub(crate) mod test_support {
             contact: None,
             figures: Vec::new(),
             extra_files: Vec::new(),
+            study_plot: None,
             outputs: OutputConfig::default(),
         }
     }

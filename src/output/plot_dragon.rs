@@ -37,7 +37,43 @@ pub struct DragonPicture<'a> {
     /// Title; the time is appended ("…, t = 412.473838 s"). `None` gives
     /// "Bench dragon".
     pub title: Option<&'a str>,
+    /// Geometry drawn over the dragon: circles and labelled points.
+    pub marks: &'a [Mark],
+    /// The part of the plane shown ((x₀, x₁), (y₀, y₁), m); `None` shows the
+    /// whole dragon.
+    pub view: Option<((f64, f64), (f64, f64))>,
 }
+
+/// Geometry drawn over the dragon.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Mark {
+    /// A whole circle (m), its label in the legend.
+    Circle {
+        /// Centre (m).
+        centre: (f64, f64),
+        /// Radius (m).
+        radius: f64,
+        /// Legend text.
+        label: String,
+    },
+    /// A curve (m) drawn bold, its label in the legend.
+    Curve {
+        /// The curve's points (m).
+        points: Vec<(f64, f64)>,
+        /// Legend text.
+        label: String,
+    },
+    /// A point (m) with its label beside it.
+    Point {
+        /// Where (m).
+        at: (f64, f64),
+        /// Text beside it.
+        label: String,
+    },
+}
+
+/// Colours of the marks' circles, in turn.
+const MARK_COLOURS: [RGBColor; 3] = [RGBColor(120, 120, 120), RGBColor(0, 114, 178), RGBColor(0, 158, 115)];
 
 impl<'a> DragonPicture<'a> {
     /// A picture of `state` with no path, no highlight and the default title.
@@ -48,6 +84,8 @@ impl<'a> DragonPicture<'a> {
             path: None,
             highlight: None,
             title: None,
+            marks: &[],
+            view: None,
         }
     }
 }
@@ -125,6 +163,10 @@ impl Figure for DragonPicture<'_> {
             return Err(PlotError::Empty("a state without finite handle positions"));
         }
         let pad = 0.04 * (x1 - x0).max(y1 - y0).max(1.0);
+        let window = match self.view {
+            Some(((a, b), (c, d))) if a < b && c < d && [a, b, c, d].iter().all(|v| v.is_finite()) => ((a, b), (c, d)),
+            _ => ((x0 - pad, x1 + pad), (y0 - pad, y1 + pad)),
+        };
         let title = format!(
             "{}, t = {} s",
             self.title.unwrap_or("Bench dragon"),
@@ -137,7 +179,9 @@ impl Figure for DragonPicture<'_> {
             w.saturating_sub(2 * margin + y_area),
             h.saturating_sub(2 * margin + x_area),
         );
-        let ((xa, xb), (ya, yb)) = equal_aspect((x0 - pad, x1 + pad), (y0 - pad, y1 + pad), plot_px);
+        let ((xa, xb), (ya, yb)) = equal_aspect(window.0, window.1, plot_px);
+        // What is drawn is clipped to the chart, which equal_aspect widened.
+        let window = ((xa, xb), (ya, yb));
         let mut chart = ChartBuilder::on(&area)
             .margin(margin)
             .x_label_area_size(x_area)
@@ -157,10 +201,11 @@ impl Figure for DragonPicture<'_> {
             .map_err(draw_err)?;
 
         if let Some(path) = self.path {
-            let line = path_polyline(path, self.state);
-            chart
-                .draw_series(std::iter::once(PathElement::new(line, PATH_COLOUR.stroke_width(1))))
-                .map_err(draw_err)?;
+            for run in runs_inside(&path_polyline(path, self.state), window) {
+                chart
+                    .draw_series(std::iter::once(PathElement::new(run, PATH_COLOUR.stroke_width(1))))
+                    .map_err(draw_err)?;
+            }
         }
 
         // Tail first, so the head lies on top; highlighted boards last.
@@ -178,11 +223,14 @@ impl Figure for DragonPicture<'_> {
             } else {
                 BOARD_FILL
             };
-            let c = boards[k];
+            let mut outline = clip_convex(&boards[k], window);
+            if outline.len() < 3 {
+                continue;
+            }
             chart
-                .draw_series(std::iter::once(Polygon::new(c.to_vec(), fill.filled())))
+                .draw_series(std::iter::once(Polygon::new(outline.clone(), fill.filled())))
                 .map_err(draw_err)?;
-            let outline = vec![c[0], c[1], c[2], c[3], c[0]];
+            outline.push(outline[0]);
             chart
                 .draw_series(std::iter::once(PathElement::new(outline, BOARD_EDGE.stroke_width(1))))
                 .map_err(draw_err)?;
@@ -193,15 +241,84 @@ impl Figure for DragonPicture<'_> {
             .position
             .iter()
             .skip(1)
+            .filter(|p| inside((p.x, p.y), window))
             .map(|p| Circle::new((p.x, p.y), 2, BLACK.filled()));
         chart.draw_series(handles).map_err(draw_err)?;
         let head = self.state.position[0];
-        chart
-            .draw_series([
-                Circle::new((head.x, head.y), 6, HEAD_FILL.filled()),
-                Circle::new((head.x, head.y), 6, BLACK.stroke_width(2)),
-            ])
-            .map_err(draw_err)?;
+        if inside((head.x, head.y), window) {
+            chart
+                .draw_series([
+                    Circle::new((head.x, head.y), 6, HEAD_FILL.filled()),
+                    Circle::new((head.x, head.y), 6, BLACK.stroke_width(2)),
+                ])
+                .map_err(draw_err)?;
+        }
+
+        let mut circles = 0;
+        for mark in self.marks {
+            match mark {
+                Mark::Circle { centre, radius, label } => {
+                    let colour = MARK_COLOURS[circles % MARK_COLOURS.len()];
+                    circles += 1;
+                    let ring: Vec<(f64, f64)> = (0..=720)
+                        .map(|i| {
+                            let a = i as f64 * std::f64::consts::TAU / 720.0;
+                            (centre.0 + radius * a.cos(), centre.1 + radius * a.sin())
+                        })
+                        .collect();
+                    for (i, run) in runs_inside(&ring, window).into_iter().enumerate() {
+                        let drawn = chart
+                            .draw_series(std::iter::once(PathElement::new(run, colour.stroke_width(1))))
+                            .map_err(draw_err)?;
+                        if i == 0 {
+                            drawn.label(label.as_str()).legend(move |(x, y)| {
+                                PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
+                            });
+                        }
+                    }
+                }
+                Mark::Curve { points, label } => {
+                    let colour = MARK_COLOURS[circles % MARK_COLOURS.len()];
+                    circles += 1;
+                    for (i, run) in runs_inside(points, window).into_iter().enumerate() {
+                        let drawn = chart
+                            .draw_series(std::iter::once(PathElement::new(run, colour.stroke_width(4))))
+                            .map_err(draw_err)?;
+                        if i == 0 {
+                            drawn.label(label.as_str()).legend(move |(x, y)| {
+                                PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(4))
+                            });
+                        }
+                    }
+                }
+                Mark::Point { at, label } if inside(*at, window) => {
+                    chart
+                        .draw_series([
+                            Circle::new(*at, 5, MARK_COLOURS[1].filled()),
+                            Circle::new(*at, 5, BLACK.stroke_width(1)),
+                        ])
+                        .map_err(draw_err)?;
+                    let (px, py) = chart.backend_coord(at);
+                    root.draw(&Text::new(
+                        label.clone(),
+                        (px + 8, py - 18),
+                        ("sans-serif", 15).into_font().color(&BLACK),
+                    ))
+                    .map_err(draw_err)?;
+                }
+                Mark::Point { .. } => {}
+            }
+        }
+        if circles > 0 {
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.85))
+                .border_style(RGBColor(200, 200, 200))
+                .label_font(("sans-serif", 14))
+                .position(SeriesLabelPosition::LowerRight)
+                .draw()
+                .map_err(draw_err)?;
+        }
 
         if let Some((a, b)) = self.highlight {
             let note = format!("boards {} and {} (1-based) in red", a + 1, b + 1);
@@ -215,6 +332,60 @@ impl Figure for DragonPicture<'_> {
         }
         Ok(())
     }
+}
+
+/// A window of the plane ((x₀, x₁), (y₀, y₁)) (m).
+type Window = ((f64, f64), (f64, f64));
+
+fn inside(p: (f64, f64), w: Window) -> bool {
+    p.0 >= w.0 .0 && p.0 <= w.0 .1 && p.1 >= w.1 .0 && p.1 <= w.1 .1
+}
+
+/// The runs of a polyline whose points lie inside `w` (plotters does not
+/// clip; a point outside would be drawn on the chart's edge).
+fn runs_inside(line: &[(f64, f64)], w: Window) -> Vec<Vec<(f64, f64)>> {
+    let mut runs = vec![Vec::new()];
+    for &p in line {
+        if inside(p, w) {
+            runs.last_mut().expect("one run at least").push(p);
+        } else if !runs.last().expect("one run at least").is_empty() {
+            runs.push(Vec::new());
+        }
+    }
+    runs.retain(|r| r.len() > 1);
+    runs
+}
+
+/// A convex polygon clipped to `w` (Sutherland–Hodgman, one edge of the
+/// window at a time); fewer than three points when nothing is inside.
+fn clip_convex(polygon: &[(f64, f64)], w: Window) -> Vec<(f64, f64)> {
+    let mut pts = polygon.to_vec();
+    // Each edge as (axis, bound, keep the side above the bound).
+    for (axis, bound, above) in [
+        (0, w.0 .0, true),
+        (0, w.0 .1, false),
+        (1, w.1 .0, true),
+        (1, w.1 .1, false),
+    ] {
+        let coord = |p: (f64, f64)| if axis == 0 { p.0 } else { p.1 };
+        let keep = |p: (f64, f64)| if above { coord(p) >= bound } else { coord(p) <= bound };
+        let mut out = Vec::with_capacity(pts.len() + 2);
+        for i in 0..pts.len() {
+            let (a, b) = (pts[i], pts[(i + 1) % pts.len()]);
+            if keep(a) {
+                out.push(a);
+            }
+            if keep(a) != keep(b) {
+                let f = (bound - coord(a)) / (coord(b) - coord(a));
+                out.push((a.0 + f * (b.0 - a.0), a.1 + f * (b.1 - a.1)));
+            }
+        }
+        pts = out;
+        if pts.is_empty() {
+            break;
+        }
+    }
+    pts
 }
 
 /// Time for a title: whole seconds plainly, else to the microsecond.

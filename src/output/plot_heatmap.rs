@@ -101,9 +101,17 @@ impl Figure for SpeedMap<'_> {
         let handles = self.report.dragon.handle_count();
         let times: Vec<f64> = states.iter().map(|st| st.t).collect();
         let edges = time_edges(&times);
-        let area = root
-            .titled("Handle speeds (m/s)", ("sans-serif", 24))
-            .map_err(draw_err)?;
+        // Each cell is one sample's speed: a peak narrower than the samples'
+        // spacing is not drawn, and the picture says so.
+        let title = if times.len() > 1 {
+            format!(
+                "Handle speeds (m/s) at the table's samples, every {} s: narrower peaks are not shown",
+                short_number((times[times.len() - 1] - times[0]) / (times.len() - 1) as f64)
+            )
+        } else {
+            "Handle speeds (m/s) at one sample".to_string()
+        };
+        let area = root.titled(&title, ("sans-serif", 20)).map_err(draw_err)?;
         let (w, _) = area.dim_in_pixel();
         let (main, bar) = area.split_horizontally(w.saturating_sub(120));
         let mut chart = ChartBuilder::on(&main)

@@ -5,7 +5,9 @@ use super::plot::{ImageFormat, PlotError, DEFAULT_PICTURE_SIZE};
 use super::plot_dragon::{dragon_picture, DragonPicture};
 use super::plot_heatmap::speed_heatmap;
 use super::plot_lines::trajectory_plot;
+use super::study_plot::study_pictures;
 use super::Report;
+use crate::chain::ChainState;
 use crate::path::Path;
 
 /// Size (px) of the speed heat map: wider than tall, time runs across.
@@ -40,17 +42,33 @@ pub fn picture_handles(report: &Report) -> Vec<usize> {
 /// - `trajectories.<ext>`: the handles of [`picture_handles`];
 /// - `speeds.<ext>`: every handle's speed against time.
 ///
-/// `path` is drawn behind the dragon when given.
+/// then the study's own pictures ([`study_pictures`]) for studies that have
+/// them. `path` is drawn behind the dragon when given.
 pub fn report_pictures(
     report: &Report,
     path: Option<&dyn Path>,
     format: ImageFormat,
 ) -> Result<Vec<(String, Vec<u8>)>, PlotError> {
-    let ext = format.extension();
-    let (first, last) = match (report.states.first(), report.states.last()) {
-        (Some(a), Some(b)) => (a, b),
+    let mut files = match (report.states.first(), report.states.last()) {
+        (Some(first), Some(last)) => sample_pictures(report, first, last, path, format)?,
+        _ if report.study_plot.is_some() => Vec::new(),
         _ => return Err(PlotError::Empty("a report without samples")),
     };
+    if let Some(plot) = &report.study_plot {
+        files.extend(study_pictures(plot, &report.dragon, format)?);
+    }
+    Ok(files)
+}
+
+/// The pictures of a report's samples, from its `first` to its `last`.
+fn sample_pictures(
+    report: &Report,
+    first: &ChainState,
+    last: &ChainState,
+    path: Option<&dyn Path>,
+    format: ImageFormat,
+) -> Result<Vec<(String, Vec<u8>)>, PlotError> {
+    let ext = format.extension();
     let title = report.name.as_str();
     let mut files = Vec::with_capacity(4);
     let start = DragonPicture {

@@ -57,6 +57,8 @@ pub struct Report {
     pub figures: Vec<(String, serde_json::Value)>,
     /// Further files of the study (name, bytes), e.g. `scan.csv`.
     pub extra_files: Vec<(String, Vec<u8>)>,
+    /// What the study's own pictures show, for studies that have them.
+    pub study_plot: Option<super::StudyPlot>,
     /// What to write.
     pub outputs: OutputConfig,
 }
@@ -75,6 +77,7 @@ impl Report {
             contact: None,
             figures: Vec::new(),
             extra_files: Vec::new(),
+            study_plot: None,
             outputs: scene.outputs.clone(),
         }
     }
