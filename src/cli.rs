@@ -6,8 +6,8 @@ use crate::compare::{compare_states, comparison_csv};
 use crate::numeric::{readable, readable_numbers};
 use crate::output::{
     animation_html, check_name, check_out_folder, dragon_picture, error_plot, file_target, human_summary,
-    report_animation, report_files, report_pictures, summary_json, write_file_atomic, write_report, write_reports,
-    Animation, AnimationModel, DragonPicture, ImageFormat, ReportFolder, DEFAULT_PICTURE_SIZE,
+    report_animation, scene_files, summary_json, write_file_atomic, write_report, write_reports, Animation,
+    AnimationModel, DragonPicture, FileOptions, ImageFormat, ReportFolder, DEFAULT_PICTURE_SIZE,
 };
 use crate::run::{check_engine_cost, run_analytic, run_engine_with_progress};
 use crate::scene::{load_scene, parse_set, read_scene_file, Labels, Override};
@@ -239,20 +239,13 @@ pub fn run() -> anyhow::Result<()> {
                     }
                     Model::Engine => engine_with_bar(scene, quiet)?.0,
                 };
-                let mut files = report_files(&report, labels.unwrap_or(report.outputs.labels))
-                    .with_context(|| format!("preparing the output of {}", scene.file))?;
-                let drawable = !report.states.is_empty();
-                if let Some(format) = pictures.or(report.outputs.pictures).filter(|_| drawable) {
-                    files.extend(
-                        report_pictures(&report, Some(scene.path.as_ref()), format)
-                            .with_context(|| format!("drawing the pictures of {}", scene.file))?,
-                    );
-                }
-                if (animate || report.outputs.animation) && drawable {
-                    let html = report_animation(&report, Some(scene.path.as_ref()))
-                        .with_context(|| format!("making the animation of {}", scene.file))?;
-                    files.push(("animation.html".to_string(), html.into_bytes()));
-                }
+                let options = FileOptions {
+                    labels: labels.unwrap_or(report.outputs.labels),
+                    pictures: pictures.or(report.outputs.pictures),
+                    animation: animate || report.outputs.animation,
+                };
+                let files = scene_files(&report, Some(scene.path.as_ref()), options)
+                    .with_context(|| format!("writing the output of {}", scene.file))?;
                 outputs.push((report, files));
             }
             // All folders at once: none is replaced unless every one is complete.

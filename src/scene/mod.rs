@@ -14,7 +14,7 @@ pub use self::config::{
 };
 pub use self::limits::{
     engine_steps, MAX_ENGINE_BOARD_STEPS, MAX_ENGINE_STEPS, MAX_PATH_SCALE, MAX_RK4_STEPS, MAX_SCENE_BYTES,
-    MAX_SCURVE_SIZE, MAX_SWEEP_POINTS, MIN_ENTRY_RADIUS, XLSX_MAX_COLUMNS,
+    MAX_SCURVE_SIZE, MAX_SWEEP_POINTS, MAX_XLSX_DECIMALS, MIN_ENTRY_RADIUS, XLSX_MAX_COLUMNS,
 };
 pub use self::locate::locate_field;
 pub use self::overrides::{apply_overrides, parse_set, Override, MAX_SWEEP_VALUES};
