@@ -331,10 +331,21 @@ fn the_largest_head_speed_is_1_2462664_and_finer_grids_agree() {
     };
     let res2 = max_head_speed(&path, sc.length(), &dragon, &fine).unwrap();
     assert!((res2.max_head_speed - res.max_head_speed).abs() < 1e-9);
-    // At that head speed the fastest handle is at exactly the limit.
+    // The study rests on speeds scaling with the head speed: at the limit
+    // speed, at the same place, every handle runs at the limit speed times
+    // its speed at 1 m/s. (The peak itself is checked against an
+    // independent reference in tests/independent_q5_speed_limit.rs.)
     let fast = turnaround_model(&path, &dragon, res.max_head_speed);
     let st = fast.state(res.peak_time).unwrap();
-    assert!((st.speed[res.peak_handle] - 2.0).abs() < 1e-9);
+    let unit = model.state(res.peak_time_unit_speed).unwrap();
+    let (mut dp, mut dv): (f64, f64) = (0.0, 0.0);
+    for i in 0..st.len() {
+        dp = dp.max((st.position[i] - unit.position[i]).norm());
+        dv = dv.max((st.speed[i] - res.max_head_speed * unit.speed[i]).abs());
+    }
+    eprintln!("scaling: {dp:.2e} m, {dv:.2e} m/s");
+    // Measured: 0 m and 4.4e-15 m/s (round-off).
+    assert!(dp < 1e-13 && dv < 5e-14, "{dp:.2e} m, {dv:.2e} m/s");
     // Handles behind the first board wholly on the coil-in spiral are slower
     // than its front handle (Vogt's theorem), as the scan assumes.
     for t in [5.0, 14.48, 60.0, 200.0, 360.0] {
