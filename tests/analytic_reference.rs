@@ -1,140 +1,77 @@
-//! The analytic model against an independent reference, against the seed
-//! paper's tables, and its question-2 contact against brute force.
+//! The analytic model against the independent reference
+//! (`tests/reference/`) on question 1, and against the seed paper's tables.
 //!
 //! The reference shares no code with the crate: the head's θ comes from
 //! bisection on the closed-form arc length, each following handle from a
-//! scan in θ (0.01 rad steps) for the first sign change of
-//! |P(θ) − P_i| − L on (θ_i, θ_i + π], refined by bisection, and speeds from
-//! the projection rule written out in polar form. Question 1 must agree with
-//! it to 1e-6 m and 1e-6 m/s at all 224 handles and every second of 0..=300 s.
+//! march in θ for the first sign change of |P(θ) − P_i| − L behind θ_i,
+//! narrowed by a bracketing method, and speeds from the projection rule in
+//! its own code. Question 1 must agree with it at all 224 handles and every
+//! second of 0..=300 s. Questions 2 to 5 are checked against the same
+//! reference in `tests/independent_q*.rs`.
 //!
 //! The seed paper's mistakes are listed, each with its cause, in
 //! `docs/seed_differences.md`; the lists below are the same.
 
-use benchdragon::analytic::{first_contact, AnalyticModel, ContactOptions, HeadIntegrator, HeadMotion};
+#[path = "reference/mod.rs"]
+mod reference;
+
+use benchdragon::analytic::{AnalyticModel, HeadIntegrator, HeadMotion};
 use benchdragon::chain::ChainState;
-use benchdragon::dragon::{sat_gap, BoardPose, DragonSpec};
+use benchdragon::dragon::{BoardPose, DragonSpec};
 use benchdragon::path::Spiral;
 use nalgebra::Point2;
-use std::f64::consts::PI;
+use reference::chain::Motion;
+use reference::path::{CoilIn, RefPath};
 
-const PITCH: f64 = 0.55;
-const B: f64 = PITCH / (2.0 * PI);
-const THETA0: f64 = 32.0 * PI;
-/// The exact question-2 contact time (s), from `first_contact`, to 1e-9 s.
-const CONTACT_TIME: f64 = 412.473_837_682;
+/// The question-2 contact time (s) as the independent reference finds it
+/// (`tests/independent_q2_contact.rs` checks that it does, to 1e-10 s).
+const REFERENCE_CONTACT_TIME: f64 = 412.473_837_682_1;
 
 /// The contest model, head at θ = 32π at t = 0, 1 m/s inward.
 fn with_model<R>(f: impl FnOnce(&AnalyticModel<'_>) -> R) -> R {
-    let path = Spiral::coil_in(PITCH);
+    let path = Spiral::coil_in(reference::PITCH_Q1);
     let dragon = DragonSpec::contest();
     let head = HeadMotion::new(
         &path,
-        path.q_of_theta(THETA0),
+        path.q_of_theta(reference::START_THETA),
         1.0,
         HeadIntegrator::ClosedForm,
         0.0,
-        450.0,
+        430.0,
     );
     f(&AnalyticModel::new(&path, &dragon, head))
 }
 
-// ---------------------------------------------------------------------------
-// The independent reference.
+fn reference_path() -> CoilIn {
+    CoilIn::with_pitch(reference::PITCH_Q1)
+}
 
-mod reference {
-    use super::{B, THETA0};
-    use nalgebra::{Point2, Vector2};
-    use std::f64::consts::PI;
-
-    /// Arc length from the centre to θ: (b/2)(θ√(1+θ²) + ln(θ + √(1+θ²))).
-    fn arc(theta: f64) -> f64 {
-        let root = (1.0 + theta * theta).sqrt();
-        0.5 * B * (theta * root + (theta + root).ln())
-    }
-
-    /// The spiral point at polar angle θ.
-    pub fn point(theta: f64) -> Point2<f64> {
-        Point2::new(B * theta * theta.cos(), B * theta * theta.sin())
-    }
-
-    /// dP/dθ (any scale will do for the projection rule).
-    fn tangent(theta: f64) -> Vector2<f64> {
-        let (s, c) = theta.sin_cos();
-        Vector2::new(c - theta * s, s + theta * c)
-    }
-
-    /// θ of the head at time t: S(θ) = S(32π) − t, by bisection.
-    pub fn head_theta(t: f64) -> f64 {
-        let target = arc(THETA0) - t;
-        let (mut lo, mut hi) = (0.0, THETA0);
-        for _ in 0..200 {
-            let mid = 0.5 * (lo + hi);
-            if arc(mid) < target {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        0.5 * (lo + hi)
-    }
-
-    /// θ of the first point behind θ_i at chord distance `len`.
-    pub fn next_theta(theta_i: f64, len: f64) -> f64 {
-        let p_i = point(theta_i);
-        let f = |theta: f64| (point(theta) - p_i).norm() - len;
-        let step = 0.01;
-        let mut hi = theta_i + step;
-        while f(hi) < 0.0 {
-            hi += step;
-            assert!(hi <= theta_i + PI + step, "no chord of {len} m within half a turn");
-        }
-        let mut lo = hi - step;
-        for _ in 0..200 {
-            let mid = 0.5 * (lo + hi);
-            if f(mid) < 0.0 {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        0.5 * (lo + hi)
-    }
-
-    /// Positions and speeds of all handles at time t.
-    pub fn chain(t: f64, spacings: &[f64]) -> (Vec<Point2<f64>>, Vec<f64>) {
-        let mut theta = vec![head_theta(t)];
-        for &l in spacings {
-            let last = *theta.last().unwrap();
-            theta.push(next_theta(last, l));
-        }
-        let points: Vec<Point2<f64>> = theta.iter().map(|&th| point(th)).collect();
-        let mut speed = vec![1.0];
-        for i in 0..spacings.len() {
-            let u = points[i] - points[i + 1];
-            let front = u.dot(&tangent(theta[i]).normalize()).abs();
-            let rear = u.dot(&tangent(theta[i + 1]).normalize()).abs();
-            speed.push(speed[i] * front / rear);
-        }
-        (points, speed)
+fn reference_motion(path: &CoilIn) -> Motion<'_, CoilIn> {
+    Motion {
+        path,
+        s0: path.arc(path.w_of_theta(reference::START_THETA)),
+        speed: reference::HEAD_SPEED,
     }
 }
 
 #[test]
 fn question_one_agrees_with_the_independent_reference_at_every_handle_and_second() {
-    let dragon = DragonSpec::contest();
     let times: Vec<f64> = (0..=300).map(f64::from).collect();
     let states = with_model(|m| m.trajectory(&times).unwrap());
+    let path = reference_path();
+    let motion = reference_motion(&path);
+    let spacings = reference::spacings();
     let (mut worst_p, mut worst_v): (f64, f64) = (0.0, 0.0);
     for (st, &t) in states.iter().zip(&times) {
-        let (points, speeds) = reference::chain(t, dragon.spacings());
+        let (chain, speeds) = motion.state(t, &spacings);
         for i in 0..224 {
-            let dp = (st.position[i] - points[i]).norm();
+            let dp = (st.position[i] - chain.points[i]).norm();
             let dv = (st.speed[i] - speeds[i]).abs();
             worst_p = worst_p.max(dp);
             worst_v = worst_v.max(dv);
-            assert!(dp < 1e-6, "t = {t} handle {i}: position off by {dp} m");
-            assert!(dv < 1e-6, "t = {t} handle {i}: speed off by {dv} m/s");
+            // Measured at worst: 1.7e-11 m and 7.0e-15 m/s.
+            assert!(dp < 5e-11, "t = {t} handle {i}: position off by {dp} m");
+            assert!(dv < 3e-14, "t = {t} handle {i}: speed off by {dv} m/s");
         }
     }
     eprintln!("largest differences from the reference: {worst_p:.3e} m, {worst_v:.3e} m/s");
@@ -268,7 +205,7 @@ const TABLE2: [[f64; 3]; 7] = [
 fn the_seed_papers_table_two_is_the_state_at_413_s_not_at_the_contact() {
     with_model(|m| {
         let at_413 = m.state(413.0).unwrap();
-        let at_contact = m.state(CONTACT_TIME).unwrap();
+        let at_contact = m.state(REFERENCE_CONTACT_TIME).unwrap();
         for (row, &h) in TABLE2_HANDLES.iter().enumerate() {
             let p = at_413.position[h];
             // Positions: the state at the first whole second after contact,
@@ -287,10 +224,15 @@ fn the_seed_papers_table_two_is_the_state_at_413_s_not_at_the_contact() {
             );
             // Not the contact state: the head has moved 0.526 m since.
             assert!((at_contact.position[h] - p).norm() > 0.1);
-            // Speeds: not the projection-rule speeds (the head's would be
-            // exactly 1), but within 3e-3 of them: finite differences.
+            // Speeds: within 3e-3 of the projection-rule speeds (measured
+            // 2.1e-3 for the head, falling to 4.6e-6 at body 201), but not
+            // them: the head's is 0.997888 where the problem makes it
+            // exactly 1 m/s. No finite difference of positions over 1 s or
+            // 0.5 s reproduces them (tried: backward, forward, central).
             let v = at_413.speed[h];
-            assert!((v - TABLE2[row][2]).abs() > 1e-5 || row > 0);
+            if row == 0 {
+                assert!((v - TABLE2[0][2]).abs() > 2e-3, "head speed {}", TABLE2[0][2]);
+            }
             assert!(
                 (v - TABLE2[row][2]).abs() < 3e-3,
                 "row {row} speed {v} vs {}",
@@ -302,31 +244,10 @@ fn the_seed_papers_table_two_is_the_state_at_413_s_not_at_the_contact() {
 }
 
 // ---------------------------------------------------------------------------
-// Question 2: the first contact.
+// Question 2: an overlap test of another library at the reference's contact.
 
 fn poses(dragon: &DragonSpec, st: &ChainState) -> Vec<BoardPose> {
     (0..dragon.board_count()).map(|k| st.board(dragon, k)).collect()
-}
-
-/// Smallest SAT gap over all non-neighbour pairs, by brute force.
-fn brute_min_gap(ps: &[BoardPose]) -> (f64, (usize, usize)) {
-    let mut best = (f64::INFINITY, (0, 0));
-    for a in 0..ps.len() {
-        for b in a + 2..ps.len() {
-            // Bounding circles apart: the pair is apart; skip the SAT test.
-            let reach = ps[a].bounding_radius() + ps[b].bounding_radius();
-            let dist = (ps[a].centre - ps[b].centre).norm();
-            let g = if dist > reach + 0.5 {
-                dist - reach
-            } else {
-                sat_gap(&ps[a], &ps[b])
-            };
-            if g < best.0 {
-                best = (g, (a, b));
-            }
-        }
-    }
-    best
 }
 
 fn parry_overlaps(a: &BoardPose, b: &BoardPose) -> bool {
@@ -341,110 +262,18 @@ fn parry_overlaps(a: &BoardPose, b: &BoardPose) -> bool {
 }
 
 #[test]
-fn question_two_contact_is_at_412_4738377_s_between_the_head_and_board_nine() {
+fn parry_sees_the_head_and_board_nine_apart_before_the_reference_contact_and_overlapping_after() {
     with_model(|m| {
-        let c = first_contact(m, ContactOptions::default()).unwrap().unwrap();
-        eprintln!("contact at {:.9} s, boards {:?}, {} steps", c.time, c.boards, c.steps);
-        assert!((c.time - 412.473_837_7).abs() < 1e-6, "contact at {}", c.time);
-        assert!((c.time - CONTACT_TIME).abs() < 1e-8);
-        assert_eq!(c.boards, (0, 8));
-        assert!(!c.at_start);
-        assert_eq!(c.state.len(), 224);
-        let ps = poses(m.dragon, &c.state);
-        assert!(sat_gap(&ps[0], &ps[8]).abs() < 1e-9);
-        // Just before: nothing overlaps; just after: the head and board 9 do.
-        let before = poses(m.dragon, &m.state(c.time - 1e-6).unwrap());
-        let after = poses(m.dragon, &m.state(c.time + 1e-6).unwrap());
-        assert!(brute_min_gap(&before).0 > 0.0);
-        assert!(sat_gap(&after[0], &after[8]) < 0.0);
+        let before = poses(m.dragon, &m.state(REFERENCE_CONTACT_TIME - 1e-6).unwrap());
+        let after = poses(m.dragon, &m.state(REFERENCE_CONTACT_TIME + 1e-6).unwrap());
         assert!(!parry_overlaps(&before[0], &before[8]));
         assert!(parry_overlaps(&after[0], &after[8]));
     });
 }
 
 #[test]
-fn no_two_boards_overlap_at_any_sampled_time_before_the_contact() {
-    with_model(|m| {
-        // Every 0.5 s up to 400 s, then every 0.05 s up to the contact.
-        let mut times: Vec<f64> = (0..800).map(|k| 0.5 * f64::from(k)).collect();
-        times.extend(
-            (0..)
-                .map(|k| 400.0 + 0.05 * f64::from(k))
-                .take_while(|&t| t < CONTACT_TIME),
-        );
-        let states = m.trajectory(&times).unwrap();
-        let mut closest = (f64::INFINITY, 0.0, (0, 0));
-        for st in &states {
-            let ps = poses(m.dragon, st);
-            let (g, pair) = brute_min_gap(&ps);
-            assert!(g > 0.0, "boards {pair:?} overlap at t = {} (gap {g})", st.t);
-            if g < closest.0 {
-                closest = (g, st.t, pair);
-            }
-            // parry2d agrees that no pair intersects, for every pair whose
-            // bounding circles meet.
-            for a in 0..ps.len() {
-                for b in a + 2..ps.len() {
-                    let reach = ps[a].bounding_radius() + ps[b].bounding_radius();
-                    if (ps[a].centre - ps[b].centre).norm() < reach {
-                        assert!(!parry_overlaps(&ps[a], &ps[b]), "parry: {a} and {b} at t = {}", st.t);
-                    }
-                }
-            }
-        }
-        eprintln!(
-            "closest approach sampled: gap {:.3e} m at {} s, boards {:?}",
-            closest.0, closest.1, closest.2
-        );
-    });
-}
-
-#[test]
 fn the_reference_places_the_contest_start_at_8_8_m() {
-    let p: Point2<f64> = reference::point(reference::head_theta(0.0));
+    let path = reference_path();
+    let p: Point2<f64> = reference_motion(&path).chain(0.0, &[]).points[0];
     assert!((p - Point2::new(8.8, 0.0)).norm() < 1e-12);
-}
-
-#[test]
-fn the_contact_does_not_depend_on_where_the_search_starts_or_its_largest_step() {
-    with_model(|m| {
-        for opts in [
-            ContactOptions {
-                t_start: 400.0,
-                ..ContactOptions::default()
-            },
-            ContactOptions {
-                t_start: 300.0,
-                max_step: 0.5,
-                ..ContactOptions::default()
-            },
-        ] {
-            let c = first_contact(m, opts).unwrap().unwrap();
-            assert!((c.time - CONTACT_TIME).abs() < 1e-8, "{opts:?}: {}", c.time);
-            assert_eq!(c.boards, (0, 8));
-        }
-        // A search that ends just before the contact finds none.
-        let none = first_contact(
-            m,
-            ContactOptions {
-                t_start: 405.0,
-                t_end: CONTACT_TIME - 1e-6,
-                ..ContactOptions::default()
-            },
-        )
-        .unwrap();
-        assert!(none.is_none(), "{none:?}");
-        // A search that starts inside the overlap reports it at its start.
-        let late = first_contact(
-            m,
-            ContactOptions {
-                t_start: CONTACT_TIME + 1e-3,
-                ..ContactOptions::default()
-            },
-        )
-        .unwrap()
-        .unwrap();
-        assert!(late.at_start);
-        assert_eq!(late.boards, (0, 8));
-    });
 }
