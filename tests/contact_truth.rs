@@ -1,33 +1,28 @@
-//! Independent checks of the contact search at several pitches: the pair it
-//! reports touches at the time it reports (gap of a cold-solved chain within
-//! 1e-9 m), and a brute-force scan over all non-neighbour pairs finds no
-//! overlap before it.
+//! The crate's contact search against the independent reference
+//! (`tests/reference/`) at other pitches than the contest's: the reference
+//! scans every non-neighbour pair from t = 0 to the contact, certified by
+//! its proven closing-speed bound down to 1e-10 s (see
+//! `reference/scan.rs`), so nothing touches before the bracket it returns;
+//! the crate's contact must have the same pair and lie in that bracket.
+//! Question 2's pitch (0.55 m) is `tests/independent_q2_contact.rs`. Both
+//! pitches take about 18 s in release on a loaded machine (190,000 chain
+//! solves, most on short chains near the contacts).
+
+#[path = "reference/mod.rs"]
+mod reference;
 
 use benchdragon::analytic::{first_contact, AnalyticModel, ContactOptions, HeadIntegrator, HeadMotion};
-use benchdragon::chain::ChainState;
-use benchdragon::dragon::{sat_gap, DragonSpec};
+use benchdragon::dragon::DragonSpec;
 use benchdragon::path::Spiral;
-
-/// Smallest gap over all non-neighbour pairs, by brute force.
-fn brute_min_gap(st: &ChainState, dragon: &DragonSpec) -> (f64, (usize, usize)) {
-    let boards: Vec<_> = (0..dragon.board_count()).map(|k| st.board(dragon, k)).collect();
-    let mut best = (f64::INFINITY, (0, 0));
-    for a in 0..boards.len() {
-        for b in a + 2..boards.len() {
-            let g = sat_gap(&boards[a], &boards[b]);
-            if g < best.0 {
-                best = (g, (a, b));
-            }
-        }
-    }
-    best
-}
+use reference::chain::Motion;
+use reference::path::{CoilIn, RefPath};
+use reference::scan::Scan;
 
 fn check_pitch(pitch: f64) {
     let path = Spiral::coil_in(pitch);
     let dragon = DragonSpec::contest();
-    let q0 = path.q_of_theta(32.0 * std::f64::consts::PI);
-    let t_centre = path.arc_length_from_centre(32.0 * std::f64::consts::PI);
+    let q0 = path.q_of_theta(reference::START_THETA);
+    let t_centre = path.arc_length_from_centre(reference::START_THETA);
     let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, t_centre);
     let model = AnalyticModel::new(&path, &dragon, head);
     let opts = ContactOptions {
@@ -37,44 +32,50 @@ fn check_pitch(pitch: f64) {
     let c = first_contact(&model, opts)
         .unwrap()
         .expect("a contact before the centre");
-    let at = model.state(c.time).unwrap();
-    let g = sat_gap(&at.board(&dragon, c.boards.0), &at.board(&dragon, c.boards.1));
+
+    let rpath = CoilIn::with_pitch(pitch);
+    let (lengths, spacings) = (reference::board_lengths(), reference::spacings());
+    let scan = Scan {
+        motion: Motion {
+            path: &rpath,
+            s0: rpath.arc(rpath.w_of_theta(reference::START_THETA)),
+            speed: reference::HEAD_SPEED,
+        },
+        lengths: &lengths,
+        spacings: &spacings,
+        speed_bound: reference::HEAD_SPEED,
+        time_tol: 1e-10,
+        floor: 1e-10,
+        max_step: 0.5,
+    };
+    let r = scan.run(0.0, t_centre - 5.0, lengths.len());
+    let rc = r.contact.expect("the reference finds a contact");
+    eprintln!(
+        "pitch {pitch}: crate {:.12} s {:?}, reference {:.12} s {:?} in [{:.12}, {:.12}], {} chain solves",
+        c.time, c.boards, rc.time, rc.boards, rc.t_lo, rc.t_hi, r.evaluations
+    );
+    assert_eq!(c.boards, rc.boards, "pitch {pitch}");
+    // The crate's time accuracy is 1e-11 s.
     assert!(
-        g.abs() < 1e-9,
-        "pitch {pitch}: pair {:?} has gap {g} at the reported {}",
-        c.boards,
+        c.time >= rc.t_lo - 1e-11 && c.time <= rc.t_hi + 1e-11,
+        "pitch {pitch}: crate's {} outside the reference's bracket",
         c.time
     );
-    let after = model.state(c.time + 1e-6).unwrap();
+    // Measured: 3e-12 s at 0.45 m, under 1e-12 s at 0.50 m.
     assert!(
-        brute_min_gap(&after, &dragon).0 < 0.0,
-        "pitch {pitch}: nothing overlaps just after the contact"
+        (c.time - rc.time).abs() < 2e-11,
+        "pitch {pitch}: {} vs {}",
+        c.time,
+        rc.time
     );
-    // Brute force over the 40 s before the contact, every 0.02 s.
-    let mut t = (c.time - 40.0).max(0.0);
-    while t < c.time - 1e-6 {
-        let st = model.state(t).unwrap();
-        let (gap, pair) = brute_min_gap(&st, &dragon);
-        assert!(
-            gap > 0.0,
-            "pitch {pitch}: boards {pair:?} overlap at t = {t}, before the reported {}",
-            c.time
-        );
-        t += 0.02;
-    }
 }
 
 #[test]
-fn contacts_are_real_and_first_at_pitch_0_45() {
+fn contacts_agree_with_the_reference_at_pitch_0_45() {
     check_pitch(0.45);
 }
 
 #[test]
-fn contacts_are_real_and_first_at_pitch_0_50() {
+fn contacts_agree_with_the_reference_at_pitch_0_50() {
     check_pitch(0.50);
-}
-
-#[test]
-fn contacts_are_real_and_first_at_pitch_0_55() {
-    check_pitch(0.55);
 }
