@@ -102,24 +102,92 @@ mod tests {
         assert!(sat_gap(&board(0.0, 0.0, 0.0), &board(0.0, 0.0, 1.0)) < 0.0);
     }
 
-    #[test]
-    fn gap_agrees_with_parry_distance_when_corner_faces_edge() {
-        use parry2d_f64::math::Pose;
-        use parry2d_f64::shape::Cuboid;
-        let a = board(0.0, 0.0, 0.0);
-        let b = board(0.3, 1.4, 0.7);
-        let g = sat_gap(&a, &b);
-        let iso = |p: &BoardPose| {
-            Pose::new(
-                parry2d_f64::math::Vector::new(p.centre.x, p.centre.y),
-                p.axis.y.atan2(p.axis.x),
-            )
-        };
-        let cub = Cuboid::new(parry2d_f64::math::Vector::new(1.0, 0.15));
-        let dist = parry2d_f64::query::distance(&iso(&a), &cub, &iso(&b), &cub)
+    /// parry's pose and cuboid of a board.
+    fn parry(p: &BoardPose) -> (parry2d_f64::math::Pose, parry2d_f64::shape::Cuboid) {
+        use parry2d_f64::math::{Pose, Vector};
+        (
+            Pose::new(Vector::new(p.centre.x, p.centre.y), p.axis.y.atan2(p.axis.x)),
+            parry2d_f64::shape::Cuboid::new(Vector::new(p.half_length, p.half_width)),
+        )
+    }
+
+    /// parry's Euclidean distance (GJK; 0 when they overlap).
+    fn parry_distance(a: &BoardPose, b: &BoardPose) -> f64 {
+        let ((pa, ca), (pb, cb)) = (parry(a), parry(b));
+        parry2d_f64::query::distance(&pa, &ca, &pb, &cb).unwrap().distance
+    }
+
+    /// parry's signed contact distance (negative: penetration depth).
+    fn parry_contact(a: &BoardPose, b: &BoardPose) -> f64 {
+        let ((pa, ca), (pb, cb)) = (parry(a), parry(b));
+        parry2d_f64::query::contact(&pa, &ca, &pb, &cb, 10.0)
             .unwrap()
-            .distance;
-        assert!(g <= dist + 1e-12, "SAT gap {g} must bound distance {dist}");
-        assert!(g > 0.0 && dist > 0.0);
+            .unwrap()
+            .dist
+    }
+
+    /// Board `b` at `angle`, moved so that its lowest corner is at (x, y).
+    fn lowest_corner_at(angle: f64, x: f64, y: f64) -> BoardPose {
+        let b = board(0.0, 0.0, angle);
+        let low = b.corners().into_iter().min_by(|p, q| p.y.total_cmp(&q.y)).unwrap();
+        board(x - low.x, y - low.y, angle)
+    }
+
+    #[test]
+    fn gap_equals_parry_distance_when_a_corner_faces_an_edge() {
+        // A corner of b above the top edge of a (y = 0.15), its foot on the
+        // edge: the distance is the corner's height above it, and the
+        // separating axis is a's normal.
+        let a = board(0.0, 0.0, 0.0);
+        for (angle, x, d) in [(0.7, 0.3, 0.2), (1.2, -0.8, 1e-3), (2.5, 0.95, 0.05), (0.3, 0.0, 1e-7)] {
+            let b = lowest_corner_at(angle, x, 0.15 + d);
+            let (g, dist) = (sat_gap(&a, &b), parry_distance(&a, &b));
+            assert!((g - d).abs() < 1e-14, "angle {angle}: gap {g} vs {d}");
+            // Measured: 2.8e-17 m.
+            assert!((g - dist).abs() < 1e-15, "angle {angle}: gap {g} vs parry {dist}");
+        }
+    }
+
+    #[test]
+    fn gap_equals_parry_distance_edge_to_edge_and_end_to_end() {
+        let a = board(0.0, 0.0, 0.0);
+        for (b, d) in [
+            (board(0.7, 0.5, 0.0), 0.2), // side by side, offset along the axis
+            (board(2.3, 0.1, 0.0), 0.3), // end to end, nearly in line
+            (board(0.0, -0.300_001, 0.0), 1e-6),
+        ] {
+            let (g, dist) = (sat_gap(&a, &b), parry_distance(&a, &b));
+            assert!((g - d).abs() < 1e-14, "gap {g} vs {d}");
+            // Measured: 0.
+            assert!((g - dist).abs() < 1e-15, "gap {g} vs parry {dist}");
+        }
+    }
+
+    #[test]
+    fn gap_is_below_parry_distance_corner_to_corner() {
+        // Corners (1, 0.15) and (1 + d, 0.15 + d) closest: the distance is
+        // d√2, the best axis shows d.
+        let a = board(0.0, 0.0, 0.0);
+        for d in [0.1, 1e-3] {
+            let b = board(2.0 + d, 0.3 + d, 0.0);
+            let (g, dist) = (sat_gap(&a, &b), parry_distance(&a, &b));
+            assert!((g - d).abs() < 1e-14, "gap {g} vs {d}");
+            assert!((dist - d * 2f64.sqrt()).abs() < 1e-15, "parry {dist}");
+        }
+    }
+
+    #[test]
+    fn overlap_depth_equals_parrys_penetration() {
+        let a = board(0.0, 0.0, 0.0);
+        for (b, depth) in [
+            (board(0.4, 0.25, 0.0), 0.05),                   // side by side, overlapping
+            (lowest_corner_at(0.9, 0.2, 0.15 - 0.02), 0.02), // a corner pushed in
+        ] {
+            let (g, c) = (sat_gap(&a, &b), parry_contact(&a, &b));
+            assert!((g + depth).abs() < 1e-14, "gap {g} vs -{depth}");
+            // Measured: 2.8e-17 m at most.
+            assert!((g - c).abs() < 1e-15, "gap {g} vs parry {c}");
+            assert_eq!(parry_distance(&a, &b), 0.0);
+        }
     }
 }
