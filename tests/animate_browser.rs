@@ -15,7 +15,8 @@
 //! Screenshots and pages are kept for people to look at in
 //! `$TMPDIR/benchdragon-animate-browser/` (printed by the tests). Without
 //! `/usr/bin/chromium` (or the binary named by `BENCHDRAGON_CHROMIUM`) the
-//! browser checks print why they were skipped; the others still run.
+//! browser checks print why they were skipped (the others still run),
+//! except with `CI=true`, where they fail: CI must not pass untested.
 
 use benchdragon::analytic::{first_contact, AnalyticModel, ContactOptions, HeadIntegrator, HeadMotion};
 use benchdragon::dragon::DragonSpec;
@@ -51,15 +52,26 @@ fn note(line: &str) {
     let _ = writeln!(std::io::stderr(), "{line}");
 }
 
+/// Whether this run is in continuous integration (`CI` set to `true` or
+/// `1`, as CI services and `.ci/run` do).
+fn in_ci() -> bool {
+    std::env::var("CI").is_ok_and(|v| v.eq_ignore_ascii_case("true") || v == "1")
+}
+
+/// Whether Chromium is there to run the browser checks. Without it the
+/// checks are skipped with a line saying why, except in CI, where a check
+/// that cannot run is a failure.
 fn chromium_present() -> bool {
     let bin = chromium_binary();
     if bin.exists() {
         return true;
     }
-    note(&format!(
-        "SKIPPED: chromium not found at {}; install with apt-get install chromium",
+    let why = format!(
+        "chromium not found at {} (set BENCHDRAGON_CHROMIUM to another binary, or apt-get install chromium)",
         bin.display()
-    ));
+    );
+    assert!(!in_ci(), "CI=true and the browser checks cannot run: {why}");
+    note(&format!("SKIPPED: {why}"));
     false
 }
 
