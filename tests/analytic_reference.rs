@@ -12,16 +12,17 @@
 //! The seed paper's mistakes are listed, each with its cause, in
 //! `docs/seed_differences.md`; the lists below are the same.
 
+#[path = "independent_crate/mod.rs"]
+mod independent_crate;
 #[path = "reference/mod.rs"]
 mod reference;
 
-use benchdragon::analytic::{AnalyticModel, HeadIntegrator, HeadMotion};
+use benchdragon::analytic::AnalyticModel;
 use benchdragon::chain::ChainState;
 use benchdragon::dragon::{BoardPose, DragonSpec};
-use benchdragon::path::Spiral;
 use nalgebra::Point2;
 use reference::chain::Motion;
-use reference::path::{CoilIn, RefPath};
+use reference::path::CoilIn;
 
 /// The question-2 contact time (s) as the independent reference finds it
 /// (`tests/independent_q2_contact.rs` checks that it does, to 1e-10 s).
@@ -29,17 +30,7 @@ const REFERENCE_CONTACT_TIME: f64 = 412.473_837_682_1;
 
 /// The contest model, head at θ = 32π at t = 0, 1 m/s inward.
 fn with_model<R>(f: impl FnOnce(&AnalyticModel<'_>) -> R) -> R {
-    let path = Spiral::coil_in(reference::PITCH_Q1);
-    let dragon = DragonSpec::contest();
-    let head = HeadMotion::new(
-        &path,
-        path.q_of_theta(reference::START_THETA),
-        1.0,
-        HeadIntegrator::ClosedForm,
-        0.0,
-        430.0,
-    );
-    f(&AnalyticModel::new(&path, &dragon, head))
+    independent_crate::with_coil_in(reference::PITCH_Q1, reference::START_THETA, 430.0, f)
 }
 
 fn reference_path() -> CoilIn {
@@ -47,11 +38,7 @@ fn reference_path() -> CoilIn {
 }
 
 fn reference_motion(path: &CoilIn) -> Motion<'_, CoilIn> {
-    Motion {
-        path,
-        s0: path.arc(path.w_of_theta(reference::START_THETA)),
-        speed: reference::HEAD_SPEED,
-    }
+    Motion::contest_coil_in(path)
 }
 
 #[test]
@@ -64,9 +51,10 @@ fn question_one_agrees_with_the_independent_reference_at_every_handle_and_second
     let (mut worst_p, mut worst_v): (f64, f64) = (0.0, 0.0);
     for (st, &t) in states.iter().zip(&times) {
         let (chain, speeds) = motion.state(t, &spacings);
-        for i in 0..224 {
-            let dp = (st.position[i] - chain.points[i]).norm();
-            let dv = (st.speed[i] - speeds[i]).abs();
+        assert_eq!(chain.points.len(), 224);
+        for (i, (p, v)) in chain.points.iter().zip(&speeds).enumerate() {
+            let dp = (st.position[i] - p).norm();
+            let dv = (st.speed[i] - v).abs();
             worst_p = worst_p.max(dp);
             worst_v = worst_v.max(dv);
             // Measured at worst: 1.7e-11 m and 7.0e-15 m/s.

@@ -8,47 +8,32 @@
 //! pitches take about 18 s in release on a loaded machine (190,000 chain
 //! solves, most on short chains near the contacts).
 
+#[path = "independent_crate/mod.rs"]
+mod independent_crate;
 #[path = "reference/mod.rs"]
 mod reference;
 
-use benchdragon::analytic::{first_contact, AnalyticModel, ContactOptions, HeadIntegrator, HeadMotion};
-use benchdragon::dragon::DragonSpec;
+use benchdragon::analytic::{first_contact, ContactOptions};
 use benchdragon::path::Spiral;
+use independent_crate::with_coil_in;
 use reference::chain::Motion;
-use reference::path::{CoilIn, RefPath};
+use reference::path::CoilIn;
 use reference::scan::Scan;
 
 fn check_pitch(pitch: f64) {
-    let path = Spiral::coil_in(pitch);
-    let dragon = DragonSpec::contest();
-    let q0 = path.q_of_theta(reference::START_THETA);
-    let t_centre = path.arc_length_from_centre(reference::START_THETA);
-    let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, t_centre);
-    let model = AnalyticModel::new(&path, &dragon, head);
+    let t_centre = Spiral::coil_in(pitch).arc_length_from_centre(reference::START_THETA);
     let opts = ContactOptions {
         t_end: t_centre - 5.0,
         ..ContactOptions::default()
     };
-    let c = first_contact(&model, opts)
-        .unwrap()
-        .expect("a contact before the centre");
+    let c = with_coil_in(pitch, reference::START_THETA, t_centre, |m| {
+        first_contact(m, opts).unwrap()
+    })
+    .expect("a contact before the centre");
 
     let rpath = CoilIn::with_pitch(pitch);
-    let (lengths, spacings) = (reference::board_lengths(), reference::spacings());
-    let scan = Scan {
-        motion: Motion {
-            path: &rpath,
-            s0: rpath.arc(rpath.w_of_theta(reference::START_THETA)),
-            speed: reference::HEAD_SPEED,
-        },
-        lengths: &lengths,
-        spacings: &spacings,
-        speed_bound: reference::HEAD_SPEED,
-        time_tol: 1e-10,
-        floor: 1e-10,
-        max_step: 0.5,
-    };
-    let r = scan.run(0.0, t_centre - 5.0, lengths.len());
+    let scan = Scan::contest(Motion::contest_coil_in(&rpath), 1e-10);
+    let r = scan.run(0.0, t_centre - 5.0, scan.lengths.len());
     let rc = r.contact.expect("the reference finds a contact");
     eprintln!(
         "pitch {pitch}: crate {:.12} s {:?}, reference {:.12} s {:?} in [{:.12}, {:.12}], {} chain solves",

@@ -13,15 +13,16 @@
 //! Tolerances are a few times the differences measured (in the asserts'
 //! comments); the figures are printed with `--nocapture`.
 
+#[path = "independent_crate/mod.rs"]
+mod independent_crate;
 #[path = "reference/mod.rs"]
 mod reference;
 
-use benchdragon::analytic::{first_contact, AnalyticModel, Contact, ContactOptions, HeadIntegrator, HeadMotion};
-use benchdragon::dragon::DragonSpec;
-use benchdragon::path::Spiral;
+use benchdragon::analytic::{first_contact, Contact, ContactOptions};
+use independent_crate::with_coil_in;
 use reference::board::{gap, Rect};
 use reference::chain::Motion;
-use reference::path::{CoilIn, RefPath};
+use reference::path::CoilIn;
 use reference::scan::{Report, Scan};
 use std::sync::OnceLock;
 
@@ -33,11 +34,13 @@ fn ref_path() -> CoilIn {
 }
 
 fn ref_motion(path: &CoilIn) -> Motion<'_, CoilIn> {
-    Motion {
-        path,
-        s0: path.arc(path.w_of_theta(reference::START_THETA)),
-        speed: reference::HEAD_SPEED,
-    }
+    Motion::contest_coil_in(path)
+}
+
+/// The crate's contest coil-in, valid to 430 s (the head would reach the
+/// centre at about 442 s).
+fn with_model<R>(f: impl FnOnce(&benchdragon::analytic::AnalyticModel<'_>) -> R) -> R {
+    with_coil_in(reference::PITCH_Q1, reference::START_THETA, 430.0, f)
 }
 
 /// The reference's scan from t = 0, computed once for all tests here.
@@ -45,18 +48,8 @@ fn reference_scan() -> &'static Report {
     static REPORT: OnceLock<Report> = OnceLock::new();
     REPORT.get_or_init(|| {
         let path = ref_path();
-        let (lengths, spacings) = (reference::board_lengths(), reference::spacings());
-        let scan = Scan {
-            motion: ref_motion(&path),
-            lengths: &lengths,
-            spacings: &spacings,
-            speed_bound: reference::HEAD_SPEED,
-            time_tol: 1e-10,
-            floor: 1e-10,
-            max_step: 0.5,
-        };
-        // The head would reach the centre at about 442 s.
-        let r = scan.run(0.0, 430.0, lengths.len());
+        let scan = Scan::contest(ref_motion(&path), 1e-10);
+        let r = scan.run(0.0, 430.0, scan.lengths.len());
         eprintln!(
             "reference: contact {:?}, closest sampled {:?}, {} chain solves",
             r.contact, r.closest, r.evaluations
@@ -68,20 +61,7 @@ fn reference_scan() -> &'static Report {
 /// The crate's contact, from t = 0 with its default options.
 fn crate_contact() -> &'static Contact {
     static CONTACT: OnceLock<Contact> = OnceLock::new();
-    CONTACT.get_or_init(|| {
-        let path = Spiral::coil_in(reference::PITCH_Q1);
-        let dragon = DragonSpec::contest();
-        let head = HeadMotion::new(
-            &path,
-            path.q_of_theta(reference::START_THETA),
-            1.0,
-            HeadIntegrator::ClosedForm,
-            0.0,
-            430.0,
-        );
-        let model = AnalyticModel::new(&path, &dragon, head);
-        first_contact(&model, ContactOptions::default()).unwrap().unwrap()
-    })
+    CONTACT.get_or_init(|| with_model(|m| first_contact(m, ContactOptions::default()).unwrap().unwrap()))
 }
 
 #[test]
@@ -137,8 +117,9 @@ fn every_handle_at_the_contact_agrees_with_the_reference_in_position_and_speed()
     let (chain, speed) = motion.state(c.time, &spacings);
     let fd = motion.fd_speeds(c.time, 1e-4, &spacings);
     let (mut dp, mut dv, mut dfd): (f64, f64, f64) = (0.0, 0.0, 0.0);
-    for i in 0..224 {
-        dp = dp.max((c.state.position[i] - chain.points[i]).norm());
+    assert_eq!(chain.points.len(), 224);
+    for (i, p) in chain.points.iter().enumerate() {
+        dp = dp.max((c.state.position[i] - p).norm());
         dv = dv.max((c.state.speed[i] - speed[i]).abs());
         dfd = dfd.max((c.state.speed[i] - fd[i]).abs());
     }
@@ -169,53 +150,44 @@ fn in_the_reference_the_pair_is_apart_a_nanosecond_before_and_overlaps_a_nanosec
 #[test]
 fn the_crates_search_finds_the_same_contact_from_other_starts_and_none_before_it() {
     let t_ref = reference_scan().contact.unwrap().time;
-    let path = Spiral::coil_in(reference::PITCH_Q1);
-    let dragon = DragonSpec::contest();
-    let head = HeadMotion::new(
-        &path,
-        path.q_of_theta(reference::START_THETA),
-        1.0,
-        HeadIntegrator::ClosedForm,
-        0.0,
-        430.0,
-    );
-    let m = AnalyticModel::new(&path, &dragon, head);
-    for opts in [
-        ContactOptions {
-            t_start: 400.0,
-            ..ContactOptions::default()
-        },
-        ContactOptions {
-            t_start: 300.0,
-            max_step: 0.5,
-            ..ContactOptions::default()
-        },
-    ] {
-        let c = first_contact(&m, opts).unwrap().unwrap();
-        assert!((c.time - t_ref).abs() < 3e-11, "{opts:?}: {}", c.time);
-        assert_eq!(c.boards, (0, 8));
-    }
-    // A search that ends just before the reference's contact finds none.
-    let none = first_contact(
-        &m,
-        ContactOptions {
-            t_start: 405.0,
-            t_end: t_ref - 1e-9,
-            ..ContactOptions::default()
-        },
-    )
-    .unwrap();
-    assert!(none.is_none(), "{none:?}");
-    // A search that starts inside the overlap reports it at its start.
-    let late = first_contact(
-        &m,
-        ContactOptions {
-            t_start: t_ref + 1e-3,
-            ..ContactOptions::default()
-        },
-    )
-    .unwrap()
-    .unwrap();
-    assert!(late.at_start);
-    assert_eq!(late.boards, (0, 8));
+    with_model(|m| {
+        for opts in [
+            ContactOptions {
+                t_start: 400.0,
+                ..ContactOptions::default()
+            },
+            ContactOptions {
+                t_start: 300.0,
+                max_step: 0.5,
+                ..ContactOptions::default()
+            },
+        ] {
+            let c = first_contact(m, opts).unwrap().unwrap();
+            assert!((c.time - t_ref).abs() < 3e-11, "{opts:?}: {}", c.time);
+            assert_eq!(c.boards, (0, 8));
+        }
+        // A search that ends just before the reference's contact finds none.
+        let none = first_contact(
+            m,
+            ContactOptions {
+                t_start: 405.0,
+                t_end: t_ref - 1e-9,
+                ..ContactOptions::default()
+            },
+        )
+        .unwrap();
+        assert!(none.is_none(), "{none:?}");
+        // A search that starts inside the overlap reports it at its start.
+        let late = first_contact(
+            m,
+            ContactOptions {
+                t_start: t_ref + 1e-3,
+                ..ContactOptions::default()
+            },
+        )
+        .unwrap()
+        .unwrap();
+        assert!(late.at_start);
+        assert_eq!(late.boards, (0, 8));
+    });
 }

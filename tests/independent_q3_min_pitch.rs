@@ -16,15 +16,17 @@
 //! as one instant shows it. The whole file takes about 15 s in release on
 //! a loaded machine.
 
+#[path = "independent_crate/mod.rs"]
+mod independent_crate;
 #[path = "reference/mod.rs"]
 mod reference;
 
-use benchdragon::analytic::{first_contact, AnalyticModel, ContactOptions, HeadIntegrator, HeadMotion};
+use benchdragon::analytic::{first_contact, ContactOptions};
 use benchdragon::dragon::DragonSpec;
-use benchdragon::path::Spiral;
 use benchdragon::studies::{coil_in_clearance, min_pitch, MinPitchOptions};
+use independent_crate::with_coil_in;
 use reference::chain::Motion;
-use reference::path::{CoilIn, RefPath};
+use reference::path::CoilIn;
 use reference::scan::{Report, Scan};
 use std::f64::consts::PI;
 use std::sync::OnceLock;
@@ -56,21 +58,8 @@ fn end_time(pitch: f64) -> f64 {
 /// The reference's scan at `pitch` over [t_start, head at the circle].
 fn reference_scan(pitch: f64, t_start: f64) -> Report {
     let path = CoilIn::with_pitch(pitch);
-    let (lengths, spacings) = (reference::board_lengths(), reference::spacings());
-    let scan = Scan {
-        motion: Motion {
-            path: &path,
-            s0: path.arc(path.w_of_theta(reference::START_THETA)),
-            speed: reference::HEAD_SPEED,
-        },
-        lengths: &lengths,
-        spacings: &spacings,
-        speed_bound: reference::HEAD_SPEED,
-        time_tol: 1e-10,
-        floor: 1e-3,
-        max_step: 0.5,
-    };
-    let r = scan.run(t_start, end_time(pitch), lengths.len());
+    let scan = Scan::contest(Motion::contest_coil_in(&path), 1e-3);
+    let r = scan.run(t_start, end_time(pitch), scan.lengths.len());
     eprintln!(
         "reference at {pitch:.12} m: contact {:?}, windows {:?}, {} chain solves",
         r.contact, r.windows, r.evaluations
@@ -79,26 +68,17 @@ fn reference_scan(pitch: f64, t_start: f64) -> Report {
 }
 
 fn crate_contact(pitch: f64) -> Option<benchdragon::analytic::Contact> {
-    let path = Spiral::coil_in(pitch);
-    let dragon = DragonSpec::contest();
     let t_end = end_time(pitch);
-    let head = HeadMotion::new(
-        &path,
-        path.q_of_theta(reference::START_THETA),
-        1.0,
-        HeadIntegrator::ClosedForm,
-        0.0,
-        t_end,
-    );
-    let model = AnalyticModel::new(&path, &dragon, head);
-    first_contact(
-        &model,
-        ContactOptions {
-            t_end,
-            ..ContactOptions::default()
-        },
-    )
-    .unwrap()
+    with_coil_in(pitch, reference::START_THETA, t_end, |m| {
+        first_contact(
+            m,
+            ContactOptions {
+                t_end,
+                ..ContactOptions::default()
+            },
+        )
+        .unwrap()
+    })
 }
 
 #[test]

@@ -64,20 +64,17 @@ fn the_table_agrees_with_the_reference_at_every_handle_and_second() {
     let path = Turnaround {
         s_curve: reference_s_curve(),
     };
-    let motion = Motion {
-        path: &path,
-        s0: 0.0,
-        speed: reference::HEAD_SPEED,
-    };
+    let motion = Motion::turnaround(&path, reference::HEAD_SPEED);
     let spacings = reference::spacings();
     let (mut dp, mut dv): (f64, f64) = (0.0, 0.0);
     for (k, st) in traj.states.iter().enumerate() {
         let t = -100.0 + k as f64;
         assert_eq!(st.t, t);
         let (chain, speed) = motion.state(t, &spacings);
-        for i in 0..224 {
-            let e = (st.position[i] - chain.points[i]).norm();
-            let f = (st.speed[i] - speed[i]).abs();
+        assert_eq!(chain.points.len(), 224);
+        for (i, (p, v)) in chain.points.iter().zip(&speed).enumerate() {
+            let e = (st.position[i] - p).norm();
+            let f = (st.speed[i] - v).abs();
             // Measured at worst: 3.5e-12 m and 2.1e-13 m/s.
             assert!(e < 1e-11 && f < 1e-12, "t = {t} s, handle {i}: {e:.2e} m, {f:.2e} m/s");
             dp = dp.max(e);
@@ -92,11 +89,7 @@ fn the_references_projection_speeds_agree_with_its_central_differences() {
     let path = Turnaround {
         s_curve: reference_s_curve(),
     };
-    let motion = Motion {
-        path: &path,
-        s0: 0.0,
-        speed: reference::HEAD_SPEED,
-    };
+    let motion = Motion::turnaround(&path, reference::HEAD_SPEED);
     let spacings = reference::spacings();
     let h = 1e-4;
     let joints = {

@@ -47,11 +47,7 @@ fn path() -> Turnaround {
 
 /// All handle speeds at time t with the head at 1 m/s.
 fn ratios(path: &Turnaround, t: f64) -> Vec<f64> {
-    let motion = Motion {
-        path,
-        s0: 0.0,
-        speed: 1.0,
-    };
+    let motion = Motion::turnaround(path, 1.0);
     let chain = motion.chain(t, &reference::spacings());
     projection_speeds(path, &chain, 1.0)
 }
@@ -65,11 +61,7 @@ fn end_time(path: &Turnaround) -> f64 {
     let spacings = reference::spacings();
     let target = path.s_curve.length() + TAIL_CLEARANCE;
     let tail_s = |t: f64| {
-        let motion = Motion {
-            path,
-            s0: 0.0,
-            speed: 1.0,
-        };
+        let motion = Motion::turnaround(path, 1.0);
         path.arc(*motion.chain(t, &spacings).w.last().unwrap())
     };
     let (mut lo, mut hi) = (0.0, 1000.0);

@@ -100,6 +100,24 @@ pub struct Motion<'a, P: RefPath> {
     pub speed: f64,
 }
 
+impl<'a> Motion<'a, super::path::CoilIn> {
+    /// Questions 1–3: the head at θ = 32π at t = 0, at the contest's speed.
+    pub fn contest_coil_in(path: &'a super::path::CoilIn) -> Self {
+        Self {
+            path,
+            s0: path.arc(path.w_of_theta(super::START_THETA)),
+            speed: super::HEAD_SPEED,
+        }
+    }
+}
+
+impl<'a> Motion<'a, super::path::Turnaround> {
+    /// Questions 4 and 5: the head at the S-curve's start at t = 0.
+    pub fn turnaround(path: &'a super::path::Turnaround, speed: f64) -> Self {
+        Self { path, s0: 0.0, speed }
+    }
+}
+
 impl<P: RefPath> Motion<'_, P> {
     /// The head's w at time t (s).
     pub fn head_w(&self, t: f64) -> f64 {

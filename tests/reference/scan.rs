@@ -80,8 +80,9 @@ impl Report {
 /// Settings of a scan of `motion` over boards with `lengths` and `spacings`.
 pub struct Scan<'a, P: RefPath> {
     pub motion: Motion<'a, P>,
-    pub lengths: &'a [f64],
-    pub spacings: &'a [f64],
+    /// Board lengths and handle spacings (m), front to back.
+    pub lengths: Vec<f64>,
+    pub spacings: Vec<f64>,
     /// Bound on every handle's speed over the span (m/s); checked at every
     /// evaluated instant.
     pub speed_bound: f64,
@@ -92,6 +93,23 @@ pub struct Scan<'a, P: RefPath> {
     pub floor: f64,
     /// Longest interval (s).
     pub max_step: f64,
+}
+
+impl<'a, P: RefPath> Scan<'a, P> {
+    /// The contest's dragon on `motion`, every handle at most as fast as
+    /// the head, contact times to 1e-10 s, intervals of at most 0.5 s, and
+    /// close windows sampled from `floor` (s) on.
+    pub fn contest(motion: Motion<'a, P>, floor: f64) -> Self {
+        Self {
+            speed_bound: motion.speed,
+            motion,
+            lengths: super::board_lengths(),
+            spacings: super::spacings(),
+            time_tol: 1e-10,
+            floor,
+            max_step: 0.5,
+        }
+    }
 }
 
 /// The boards of one instant.
