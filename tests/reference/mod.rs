@@ -8,8 +8,8 @@
 //! - [`path`]: the coil-in path and the turnaround path, each point found
 //!   from a monotone path parameter.
 //! - [`chain`]: each handle the first point behind the one ahead at chord
-//!   distance, by a march and bisection; speeds by the projection rule and
-//!   by central differences of arc length.
+//!   distance, by a march and a bracketing root search; speeds by the
+//!   projection rule and by central differences of arc length.
 //! - [`board`]: board rectangles and their separating-axis gap.
 //! - [`scan`]: a certified brute-force contact scan (every non-neighbour
 //!   pair, a proven bound on how fast a gap can close), refined by

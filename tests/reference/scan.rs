@@ -12,7 +12,9 @@
 //! interval with a pair not so proven is halved (only the unproven pairs go
 //! on, and the chain is solved only as far back as they need).
 //!
-//! The speed bound v is the caller's: on the coil-in spiral no handle is
+//! This takes the handles to move continuously in time, as they do on the
+//! coil-in spiral (each chord meets the spiral at an angle, so its first
+//! root moves continuously). The speed bound v is the caller's: on the coil-in spiral no handle is
 //! faster than the head (Vogt's theorem: along a chord of an arc whose
 //! curvature falls from front to rear, the chord meets the rear tangent at
 //! the smaller angle, so v_rear ≤ v_front); every evaluated state checks it.
