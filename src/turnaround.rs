@@ -69,9 +69,49 @@ pub enum TurnaroundError {
         /// Circle radius (m).
         circle_radius: Meter,
     },
+    /// The radius ratio is so extreme that the smaller arc's tangency to
+    /// the larger is lost to rounding.
+    #[error(
+        "turnaround `ratio` {ratio} is out of range: it must lie in 1/{MAX_RADIUS_RATIO:e}..={MAX_RADIUS_RATIO:e}, \
+         or the smaller arc is too small beside the larger for double precision to keep them tangent"
+    )]
+    RatioOutOfRange {
+        /// The ratio asked for.
+        ratio: f64,
+    },
+    /// An arc came out with a radius or sweep that is not a finite number
+    /// > 0 (sizes beyond what double precision resolves).
+    #[error(
+        "turnaround arc {arc} comes out with radius {radius} m or no sweep; the sizes are beyond double precision"
+    )]
+    ArcVanishes {
+        /// 1 or 2.
+        arc: usize,
+        /// Its radius (m).
+        radius: Meter,
+    },
     /// The pieces did not join (a numerical failure; should not happen).
     #[error("the turnaround pieces do not join: {0}")]
     Joint(#[from] CompositeError),
+}
+
+/// Largest ratio of the S-curve's arc radii, either way round: at 1e6 the
+/// joint of the two arcs is already 4e-11 rad off tangent (tolerance
+/// 1e-12 rad), at 1e4 it is within it.
+pub const MAX_RADIUS_RATIO: f64 = 1e4;
+
+impl TurnaroundError {
+    /// The field of a turnaround's specification (`pitch`, `circle_radius`,
+    /// `ratio`, `entry_radius`) to change, or `None` when no single field is
+    /// to blame.
+    pub fn field(&self) -> Option<&'static str> {
+        match self {
+            TurnaroundError::NotPositive { field, .. } => Some(field),
+            TurnaroundError::EntryOutsideCircle { .. } => Some("entry_radius"),
+            TurnaroundError::RatioOutOfRange { .. } => Some("ratio"),
+            TurnaroundError::ArcVanishes { .. } | TurnaroundError::Joint(_) => None,
+        }
+    }
 }
 
 /// A designed S-curve and the spirals it joins.
@@ -112,6 +152,9 @@ impl SCurve {
                 return Err(TurnaroundError::NotPositive { field, value });
             }
         }
+        if !(spec.ratio <= MAX_RADIUS_RATIO && spec.ratio >= 1.0 / MAX_RADIUS_RATIO) {
+            return Err(TurnaroundError::RatioOutOfRange { ratio: spec.ratio });
+        }
         if entry_radius > spec.circle_radius {
             return Err(TurnaroundError::EntryOutsideCircle {
                 entry_radius,
@@ -135,8 +178,10 @@ impl SCurve {
         let c1 = entry + n * r1;
         let c2 = exit - n * r2;
         let tangent_point = c1 + (c2 - c1) * (r1 / (r1 + r2));
-        let arc1 = arc_between(c1, r1, entry, tangent_point, turn1);
-        let arc2 = arc_between(c2, r2, tangent_point, exit, -turn1);
+        let arc1 = arc_between(c1, r1, entry, tangent_point, turn1)
+            .ok_or(TurnaroundError::ArcVanishes { arc: 1, radius: r1 })?;
+        let arc2 = arc_between(c2, r2, tangent_point, exit, -turn1)
+            .ok_or(TurnaroundError::ArcVanishes { arc: 2, radius: r2 })?;
         Ok(Self {
             spec,
             coil_in,
@@ -199,8 +244,9 @@ impl SCurve {
 }
 
 /// The arc of centre `c` and radius `r` from `a` to `b`, turning left
-/// (`turn` = 1) or right (`turn` = −1), sweep in (0, 2π) in magnitude.
-fn arc_between(c: Point2<f64>, r: Meter, a: Point2<f64>, b: Point2<f64>, turn: f64) -> Arc {
+/// (`turn` = 1) or right (`turn` = −1), sweep in (0, 2π) in magnitude;
+/// `None` when the radius or the sweep is not a finite number > 0.
+fn arc_between(c: Point2<f64>, r: Meter, a: Point2<f64>, b: Point2<f64>, turn: f64) -> Option<Arc> {
     let (u, v) = (a - c, b - c);
     let mut sweep = (u.x * v.y - u.y * v.x).atan2(u.dot(&v));
     let two_pi = 2.0 * std::f64::consts::PI;
@@ -209,7 +255,7 @@ fn arc_between(c: Point2<f64>, r: Meter, a: Point2<f64>, b: Point2<f64>, turn: f
     } else if turn < 0.0 && sweep >= 0.0 {
         sweep -= two_pi;
     }
-    Arc::new(c, r, u.y.atan2(u.x), sweep).expect("an S-curve arc has a finite positive radius and sweep")
+    Arc::new(c, r, u.y.atan2(u.x), sweep)
 }
 
 /// Largest distance from the origin of a point of `arc`.

@@ -136,6 +136,24 @@ pub enum FormationError {
     Joint(#[from] CompositeError),
 }
 
+impl FormationError {
+    /// The formation's parameter to change (`radius`, `lead_in`, `points`,
+    /// `pitch`, …), or `None` when no single parameter is to blame.
+    pub fn field(&self) -> Option<&'static str> {
+        match self {
+            FormationError::NotPositive { field, .. }
+            | FormationError::Negative { field, .. }
+            | FormationError::ZeroCount { field } => Some(field),
+            FormationError::TooFewPoints { .. }
+            | FormationError::NonFinitePoint { .. }
+            | FormationError::RepeatedPoint { .. }
+            | FormationError::NoBiarc { .. } => Some("points"),
+            FormationError::Turnaround(t) => t.field(),
+            FormationError::TooShort { .. } | FormationError::TooCurved { .. } | FormationError::Joint(_) => None,
+        }
+    }
+}
+
 fn positive(field: &'static str, value: f64) -> Result<f64, FormationError> {
     if value > 0.0 && value.is_finite() {
         Ok(value)

@@ -12,7 +12,7 @@ use crate::engine::EngineSettings;
 use crate::motion::HeadIntegrator;
 use crate::path::{self as formations, Path, Spiral};
 use crate::studies::{MinPitchOptions, ShorteningOptions, SpeedLimitOptions};
-use crate::turnaround::{SCurve, TurnaroundSpec};
+use crate::turnaround::{SCurve, TurnaroundError, TurnaroundSpec, MAX_RADIUS_RATIO};
 use crate::units::{MeterPerSecond, Second};
 use std::fmt;
 use std::path::Path as FsPath;
@@ -22,6 +22,19 @@ use std::path::Path as FsPath;
 pub const MAX_TABLE_CELLS: usize = 10_000_000;
 /// Largest number of boards.
 pub const MAX_BOARDS: usize = 100_000;
+
+/// Smallest size (m) a scene may give a board, a pitch or a radius: the
+/// accuracy to which the analytic model places handles. Below it (down to
+/// subnormal numbers such as 5e-324, whose reciprocals overflow) the models
+/// would divide by sizes they cannot resolve.
+pub const MIN_SIZE: f64 = 1e-9;
+
+/// Largest size (m) a scene may give a board, a pitch or a radius (a
+/// million kilometres). Products of a few such sizes (a board's area, a
+/// squared distance) stay far inside double precision's range; without a
+/// bound, boards 1e155 m wide overflowed the overlap test to infinity and
+/// were accepted.
+pub const MAX_SIZE: f64 = 1e9;
 
 /// A scene that could not be loaded, with where in the file.
 #[derive(Debug, thiserror::Error)]
@@ -245,7 +258,7 @@ impl Checker<'_> {
         let dragon = self.dragon(&c.dragon)?;
         let scurve = self.scurve(&c.path)?;
         let path: Box<dyn Path> = match &scurve {
-            Some(sc) => Box::new(sc.path().map_err(|e| self.err("path", e))?),
+            Some(sc) => Box::new(sc.path().map_err(|e| self.turnaround_err(&e))?),
             None => self.path(&c.path)?,
         };
         let speed = self.num("head.speed", c.head.speed, c.head.speed > 0.0, "must be > 0 m/s")?;
@@ -354,7 +367,7 @@ impl Checker<'_> {
                 };
                 self.report_times(report_times, start, end)?;
                 for &k in ratios {
-                    self.num("study.ratios", k, k > 0.0, "radius ratios must be > 0")?;
+                    self.ratio("study.ratios", k)?;
                 }
                 for &r in entry_radii {
                     self.num("study.entry_radii", r, r > 0.0, "entry radii must be > 0 m")?;
@@ -433,16 +446,11 @@ impl Checker<'_> {
         else {
             return Ok(None);
         };
-        self.num("path.pitch", *pitch, *pitch > 0.0, "the pitch must be > 0 m")?;
-        self.num(
-            "path.circle_radius",
-            *circle_radius,
-            *circle_radius > 0.0,
-            "must be > 0 m",
-        )?;
-        self.num("path.ratio", *ratio, *ratio > 0.0, "the radius ratio must be > 0")?;
+        self.size("path.pitch", *pitch, false, "the pitch")?;
+        self.size("path.circle_radius", *circle_radius, false, "the circle radius")?;
+        self.ratio("path.ratio", *ratio)?;
         if let Some(r) = entry_radius {
-            self.num("path.entry_radius", *r, *r > 0.0, "must be > 0 m")?;
+            self.size("path.entry_radius", *r, false, "the entry radius")?;
         }
         self.limit(limits::scurve(*pitch, *circle_radius, *entry_radius))?;
         let spec = TurnaroundSpec {
@@ -451,7 +459,19 @@ impl Checker<'_> {
             ratio: *ratio,
             entry_radius: *entry_radius,
         };
-        SCurve::design(spec).map(Some).map_err(|e| self.err("path", e))
+        SCurve::design(spec).map(Some).map_err(|e| self.turnaround_err(&e))
+    }
+
+    /// A formation that cannot be built, blamed on the field to change.
+    fn formation_err(&self, e: &formations::FormationError) -> SceneError {
+        let field = e.field().map_or("path".to_string(), |f| format!("path.{f}"));
+        self.err(&field, e)
+    }
+
+    /// A turnaround that cannot be built, blamed on the field to change.
+    fn turnaround_err(&self, e: &TurnaroundError) -> SceneError {
+        let field = e.field().map_or("path".to_string(), |f| format!("path.{f}"));
+        self.err(&field, e)
     }
 
     /// Every report time lies in the time span.
@@ -504,19 +524,20 @@ impl Checker<'_> {
                 width,
                 hole_offset,
             } => {
-                if body_count + 2 > MAX_BOARDS {
+                if *body_count > MAX_BOARDS - 2 {
                     return Err(self.err(
                         "dragon.body_count",
                         format!("{body_count} boards; at most {}", MAX_BOARDS - 2),
                     ));
                 }
-                let w = self.num("dragon.width", *width, *width > 0.0, "must be > 0 m")?;
-                let h = self.num("dragon.hole_offset", *hole_offset, *hole_offset >= 0.0, "must be ≥ 0 m")?;
+                let w = self.size("dragon.width", *width, false, "the width")?;
+                let h = self.size("dragon.hole_offset", *hole_offset, true, "the hole offset")?;
                 for (field, len) in [
                     ("dragon.head_length", head_length),
                     ("dragon.body_length", body_length),
                     ("dragon.tail_length", tail_length),
                 ] {
+                    self.size(field, *len, false, "a board length")?;
                     self.num(
                         field,
                         *len,
@@ -544,6 +565,9 @@ impl Checker<'_> {
         for (k, b) in boards.iter().enumerate() {
             let f = |name: &str| format!("dragon.{name}");
             let ctx = format!("board {} ", k + 1);
+            self.size(&f("width"), b.width, false, &format!("{ctx}width"))?;
+            self.size(&f("hole_offset"), b.hole_offset, true, &format!("{ctx}hole offset"))?;
+            self.size(&f("length"), b.length, false, &format!("{ctx}length"))?;
             self.num(
                 &f("width"),
                 b.width,
@@ -574,27 +598,31 @@ impl Checker<'_> {
                 rotation,
                 mirrored,
             } => {
-                self.num("path.pitch", *pitch, *pitch > 0.0, "the pitch must be > 0 m")?;
+                self.size("path.pitch", *pitch, false, "the pitch")?;
                 self.num("path.rotation", *rotation, true, "")?;
                 Ok(Box::new(Spiral::new(*pitch, *direction, *rotation, *mirrored)))
             }
             PathConfig::Turnaround { .. } => Err(self.err("path", "a Turnaround path is built from its S-curve")),
             PathConfig::Circle { radius, laps } => {
                 self.count("path.laps", *laps, 1000)?;
+                self.size("path.radius", *radius, false, "the radius")?;
                 Ok(Box::new(
-                    formations::circle(*radius, *laps).map_err(|e| self.err("path", e))?,
+                    formations::circle(*radius, *laps).map_err(|e| self.formation_err(&e))?,
                 ))
             }
             PathConfig::FigureEight { radius, laps } => {
                 self.count("path.laps", *laps, 1000)?;
+                self.size("path.radius", *radius, false, "the radius")?;
                 Ok(Box::new(
-                    formations::figure_eight(*radius, *laps).map_err(|e| self.err("path", e))?,
+                    formations::figure_eight(*radius, *laps).map_err(|e| self.formation_err(&e))?,
                 ))
             }
             PathConfig::Serpentine { radius, arcs, lead_in } => {
                 self.count("path.arcs", *arcs, 10_000)?;
+                self.size("path.radius", *radius, false, "the radius")?;
+                self.size("path.lead_in", *lead_in, true, "the lead-in")?;
                 Ok(Box::new(
-                    formations::serpentine(*radius, *arcs, *lead_in).map_err(|e| self.err("path", e))?,
+                    formations::serpentine(*radius, *arcs, *lead_in).map_err(|e| self.formation_err(&e))?,
                 ))
             }
             PathConfig::DoubleSpiral {
@@ -602,9 +630,12 @@ impl Checker<'_> {
                 circle_radius,
                 ratio,
             } => {
+                self.size("path.pitch", *pitch, false, "the pitch")?;
+                self.size("path.circle_radius", *circle_radius, false, "the circle radius")?;
+                self.ratio("path.ratio", *ratio)?;
                 self.limit(limits::scurve(*pitch, *circle_radius, None))?;
                 Ok(Box::new(
-                    formations::double_spiral(*pitch, *circle_radius, *ratio).map_err(|e| self.err("path", e))?,
+                    formations::double_spiral(*pitch, *circle_radius, *ratio).map_err(|e| self.formation_err(&e))?,
                 ))
             }
             PathConfig::Spline {
@@ -617,6 +648,21 @@ impl Checker<'_> {
                     return Err(self.err("path.points", "at most 10,000 points"));
                 }
                 self.count("path.laps", *laps, 1000)?;
+                for &(x, y) in points {
+                    self.num(
+                        "path.points",
+                        x,
+                        x.abs() <= MAX_SIZE,
+                        "coordinates must lie in -1e9..=1e9 m",
+                    )?;
+                    self.num(
+                        "path.points",
+                        y,
+                        y.abs() <= MAX_SIZE,
+                        "coordinates must lie in -1e9..=1e9 m",
+                    )?;
+                }
+                self.size("path.lead_in", *lead_in, true, "the lead-in")?;
                 let pts: Vec<nalgebra::Point2<f64>> =
                     points.iter().map(|&(x, y)| nalgebra::Point2::new(x, y)).collect();
                 let opts = formations::SplineOptions {
@@ -625,10 +671,40 @@ impl Checker<'_> {
                     lead_in: *lead_in,
                 };
                 Ok(Box::new(
-                    formations::spline(&pts, opts).map_err(|e| self.err("path", e))?,
+                    formations::spline(&pts, opts).map_err(|e| self.formation_err(&e))?,
                 ))
             }
         }
+    }
+
+    /// A size (m): finite and within [`MIN_SIZE`]..=[`MAX_SIZE`] (or
+    /// 0..=[`MAX_SIZE`] when `zero_ok`); `what` names it in the message.
+    fn size(&self, field: &str, value: f64, zero_ok: bool, what: &str) -> Result<f64, SceneError> {
+        let (lo, sign) = if zero_ok { (0.0, "≥ 0") } else { (MIN_SIZE, "> 0") };
+        if !(value >= 0.0 && (zero_ok || value > 0.0)) {
+            return self.num(field, value, false, &format!("{what} must be {sign} m"));
+        }
+        self.num(
+            field,
+            value,
+            (lo..=MAX_SIZE).contains(&value),
+            &format!(
+                "{what} must lie in {lo:e}..={MAX_SIZE:e} m (the model places handles to 1e-9 m; above a million \
+                 kilometres products of sizes approach double precision's range)"
+            ),
+        )
+    }
+
+    /// An S-curve's radius ratio: finite and within
+    /// 1/[`MAX_RADIUS_RATIO`]..=[`MAX_RADIUS_RATIO`].
+    fn ratio(&self, field: &str, k: f64) -> Result<f64, SceneError> {
+        self.num(
+            field,
+            k,
+            (1.0 / MAX_RADIUS_RATIO..=MAX_RADIUS_RATIO).contains(&k),
+            "the radius ratio must lie in 1e-4..=1e4 (beyond it the smaller arc is too small beside the larger \
+             for double precision to keep them tangent)",
+        )
     }
 
     /// A whole number of at most `max`.
