@@ -4,7 +4,8 @@
 //! behind) are reported against the scene field that caused them.
 
 use crate::analytic::{
-    first_contact, min_separation, AnalyticModel, ContactOptions, HeadError, HeadMotion, ModelError,
+    check_continuity, first_contact, min_separation, AnalyticModel, ContactOptions, ContinuityOptions, Discontinuity,
+    HeadError, HeadMotion, ModelError,
 };
 use crate::chain::{ChainError, ChainState};
 use crate::engine::{EngineError, EngineModel};
@@ -164,7 +165,52 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
     for st in report.states.iter().chain(report.contact.as_ref().map(|c| &c.state)) {
         check_chain(scene, st)?;
     }
+    check_continuous(scene, &model, &report.states)?;
     Ok(report)
+}
+
+/// Refuses a table in which a handle jumps along the path, moves backwards
+/// or has a speed that is not finite ([`check_continuity`]), naming the
+/// time, the handle and the scene field that sets how tightly the path
+/// turns.
+pub fn check_continuous(scene: &Scene, model: &AnalyticModel<'_>, states: &[ChainState]) -> Result<(), SceneError> {
+    let Some(d) = check_continuity(model, states, &ContinuityOptions::default()).map_err(|e| model_error(scene, e))?
+    else {
+        return Ok(());
+    };
+    let h = d.handle();
+    let name = scene.dragon.handle_name_en(h);
+    let what = match &d {
+        Discontinuity::BadSpeed { t, speed, .. } if speed.is_finite() => format!(
+            "at t = {t} s handle {h} ({name}) would move backwards along the path, at {speed:.6} m/s: the board \
+             ahead of it turns back towards it"
+        ),
+        Discontinuity::BadSpeed { t, speed, .. } => format!("at t = {t} s handle {h} ({name}) has speed {speed}"),
+        Discontinuity::Jump {
+            t0,
+            t1,
+            s0,
+            advance,
+            expected,
+            ..
+        } => {
+            let p = scene.path.point(*s0);
+            format!(
+                "between t = {t0:.9} s and t = {t1:.9} s handle {h} ({name}) jumps {advance:.6} m along the path \
+                 from ({:.3}, {:.3}) m, where its speeds allow {expected:.3e} m: the chord of the board ahead \
+                 turns tangent to the path",
+                p.x, p.y
+            )
+        }
+    };
+    Err(scene.error(
+        scene.turn_field,
+        format!(
+            "{what}, so no motion keeps every handle on the path there. The path turns too tightly for the \
+             boards: change `{}` (a wider turn) or use shorter boards",
+            scene.turn_field
+        ),
+    ))
 }
 
 /// Refuses a start at which two non-neighbour boards overlap, for studies

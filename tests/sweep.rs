@@ -9,7 +9,7 @@ Scene(
     dragon: Standard(body_count: 20),
     path: Spiral(pitch: 0.55),
     head: (speed: 1.0, start: Turn(8.0)),
-    time: (start: 0.0, end: 60.0, step: 1.0),
+    time: (start: 0.0, end: 50.0, step: 1.0),
     study: Trajectory(),
 )
 "#;

@@ -5,11 +5,13 @@
 mod broad_phase;
 mod certify;
 mod collision;
+mod continuity;
 mod frame;
 mod model;
 mod shift;
 
 pub use self::collision::{first_contact, min_separation, Contact, ContactOptions, PairGap};
+pub use self::continuity::{check_continuity, ContinuityOptions, Discontinuity};
 // Head motion is shared with the engine model; re-exported here for convenience.
 pub use self::model::{AnalyticModel, ModelError};
 pub use crate::motion::{HeadError, HeadIntegrator, HeadMotion};

@@ -178,12 +178,29 @@ pub struct Scene {
     pub engine: EngineSettings,
     /// The designed S-curve, for a `Turnaround` path.
     pub scurve: Option<SCurve>,
+    /// The field that sets how tightly the path turns (`path.radius`,
+    /// `path.pitch`, `path.entry_radius`, …): the one to change when the
+    /// dragon cannot follow the path.
+    pub turn_field: &'static str,
 }
 
 impl Scene {
     /// An error about `field` of this scene, with its line.
     pub fn error(&self, field: &str, message: impl fmt::Display) -> SceneError {
         invalid(&self.file, &self.source, field, message)
+    }
+}
+
+/// The field of `path` that sets how tightly it turns.
+fn turn_field(path: &PathConfig) -> &'static str {
+    match path {
+        PathConfig::Spiral { .. } => "path.pitch",
+        PathConfig::Turnaround {
+            entry_radius: Some(_), ..
+        } => "path.entry_radius",
+        PathConfig::Turnaround { .. } | PathConfig::DoubleSpiral { .. } => "path.circle_radius",
+        PathConfig::Circle { .. } | PathConfig::FigureEight { .. } | PathConfig::Serpentine { .. } => "path.radius",
+        PathConfig::Spline { .. } => "path.points",
     }
 }
 
@@ -432,6 +449,7 @@ impl Checker<'_> {
             outputs: c.outputs.clone(),
             engine: self.engine(&c.engine)?,
             scurve,
+            turn_field: turn_field(&c.path),
         })
     }
 
@@ -756,7 +774,11 @@ impl Checker<'_> {
                 Ok(path.q_of_s(s))
             }
             HeadStart::Fit => {
-                let s = formations::start_for(path, dragon.spacings()).map_err(|e| self.err(field, e))?;
+                let s = formations::start_for(path, dragon.spacings()).map_err(|e| match e {
+                    // No start helps a path tighter than a board: its size is to change.
+                    formations::FormationError::TooCurved { .. } => self.err(turn_field(cfg), e),
+                    _ => self.err(field, e),
+                })?;
                 Ok(path.q_of_s(s))
             }
             HeadStart::Point(x, y) => {
