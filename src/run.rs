@@ -174,8 +174,24 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
 /// time, the handle and the scene field that sets how tightly the path
 /// turns.
 pub fn check_continuous(scene: &Scene, model: &AnalyticModel<'_>, states: &[ChainState]) -> Result<(), SceneError> {
-    let Some(d) = check_continuity(model, states, &ContinuityOptions::default()).map_err(|e| model_error(scene, e))?
-    else {
+    let found = check_continuity(model, states, &ContinuityOptions::default()).map_err(|e| match e {
+        // Between two samples the first root vanished: the same fold.
+        ModelError::Chain {
+            t,
+            source: ChainError::NoRoot { handle, .. },
+        } => scene.error(
+            scene.turn_field,
+            format!(
+                "at t = {t:.9} s, between two samples, handle {handle} ({}) has no place on the path at its \
+                 board's spacing behind the handle ahead: the chord turns tangent to the path and the handle jumps. \
+                 The path turns too tightly for the boards: change `{}` (a wider turn) or use shorter boards",
+                scene.dragon.handle_name_en(handle),
+                scene.turn_field
+            ),
+        ),
+        e => model_error(scene, e),
+    })?;
+    let Some(d) = found else {
         return Ok(());
     };
     let h = d.handle();
@@ -186,6 +202,15 @@ pub fn check_continuous(scene: &Scene, model: &AnalyticModel<'_>, states: &[Chai
              ahead of it turns back towards it"
         ),
         Discontinuity::BadSpeed { t, speed, .. } => format!("at t = {t} s handle {h} ({name}) has speed {speed}"),
+        Discontinuity::Singular { t0, t1, s0, v0, v1, .. } => {
+            let p = scene.path.point(*s0);
+            format!(
+                "between t = {t0:.9} s and t = {t1:.9} s the speed of handle {h} ({name}) near ({:.3}, {:.3}) m \
+                 changes from {v0:.3} to {v1:.3} m/s: the chord of the board ahead turns tangent to the path and \
+                 the handle jumps",
+                p.x, p.y
+            )
+        }
         Discontinuity::Jump {
             t0,
             t1,

@@ -19,8 +19,10 @@
 //! (set `PROPTEST_RNG_SEED` to replay one); the failures found so far are
 //! kept as plain tests at the end of the file.
 
+use benchdragon::analytic::AnalyticModel;
+use benchdragon::chain::ChainState;
 use benchdragon::output::report_files;
-use benchdragon::run::{run_analytic, run_engine};
+use benchdragon::run::{head_motion, run_analytic, run_engine};
 use benchdragon::scene::{parse_scene, Labels, Scene, SceneError};
 use proptest::prelude::*;
 use proptest::test_runner::Config;
@@ -34,8 +36,11 @@ const CASE_LIMIT: Duration = Duration::from_secs(20);
 /// Largest samples × handles a generated scene asks for (keeps cases fast).
 const CELL_BUDGET: usize = 4_000;
 
-/// Values a user should not write but can: zero, signs, non-finite, extremes.
-const HOSTILE: [f64; 10] = [
+/// Values a user should not write but can: zero, signs, non-finite,
+/// extremes, subnormals (5e-324, whose reciprocal overflows), the smallest
+/// normal number, and sizes whose products overflow (1e155² and 1e200²
+/// exceed f64::MAX).
+const HOSTILE: [f64; 16] = [
     0.0,
     -0.0,
     -1.0,
@@ -46,6 +51,12 @@ const HOSTILE: [f64; 10] = [
     -1e300,
     1e-300,
     1e-9,
+    5e-324,
+    -5e-324,
+    f64::MIN_POSITIVE,
+    1e155,
+    1e200,
+    -1e200,
 ];
 
 /// A number: mostly in `lo..hi`, one time in 40 hostile (a scene has about
@@ -73,7 +84,7 @@ enum Dragon {
         head: f64,
         body: f64,
         tail: f64,
-        count: i64,
+        count: i128,
         width: f64,
         hole: f64,
     },
@@ -290,12 +301,24 @@ impl Spec {
 
 /// Board counts: mostly a handful, sometimes hundreds, rarely thousands or
 /// hostile.
-fn body_count() -> impl Strategy<Value = i64> {
+/// hostile: negative, just over the limit, 2^53 + 1 (the first integer a
+/// double cannot hold), u64::MAX and one less (their sum with 2 overflows),
+/// and 1e20 (beyond u64).
+fn body_count() -> impl Strategy<Value = i128> {
     prop_oneof![
-        30 => 0i64..12,
-        6 => 12i64..250,
-        1 => 250i64..5_000,
-        1 => prop::sample::select(vec![-1i64, 99_999, 100_000, 1 << 40]),
+        30 => 0i128..12,
+        6 => 12i128..250,
+        1 => 250i128..5_000,
+        2 => prop::sample::select(vec![
+            -1i128,
+            99_999,
+            100_000,
+            1 << 40,
+            (1 << 53) + 1,
+            u64::MAX as i128 - 1,
+            u64::MAX as i128,
+            100_000_000_000_000_000_000,
+        ]),
     ]
 }
 
@@ -473,7 +496,7 @@ fn check_error(e: &SceneError, text: &str) -> Result<(), TestCaseError> {
 
 /// Every state's handles are finite and each board's chord equals its
 /// handle spacing to 1e-9 m, scaled by the size of the numbers involved.
-fn check_states(scene: &Scene, states: &[benchdragon::chain::ChainState], text: &str) -> Result<(), TestCaseError> {
+fn check_states(scene: &Scene, states: &[ChainState], text: &str) -> Result<(), TestCaseError> {
     let spacings = scene.dragon.spacings();
     for st in states {
         prop_assert_eq!(st.len(), spacings.len() + 1);
@@ -501,6 +524,64 @@ fn check_states(scene: &Scene, states: &[benchdragon::chain::ChainState], text: 
                 chord,
                 l,
                 text
+            );
+        }
+    }
+    Ok(())
+}
+
+/// Every handle of a table moves forward continuously: speeds finite and
+/// ≥ 0, and each handle's advance between samples what its speeds allow.
+///
+/// Independent of the crate's detector (which bisects): an interval whose
+/// advance differs from the trapezoid rule on its end speeds by more than
+/// half the faster end's travel is resampled at 64 equal substeps with the
+/// model, and the advance must then match the finer trapezoid sum to 2 %
+/// of the distance travelled plus 1e-6 m. A jump does not shrink with the
+/// substeps, a smooth motion's error falls as their square.
+fn check_motion(scene: &Scene, states: &[ChainState], text: &str) -> Result<(), TestCaseError> {
+    let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head_motion(scene));
+    for st in states {
+        for (h, &v) in st.speed.iter().enumerate() {
+            prop_assert!(
+                v.is_finite() && v >= -1e-9 * st.speed[0].abs(),
+                "handle {h} at t = {} has speed {v}\n{text}",
+                st.t
+            );
+        }
+    }
+    for w in states.windows(2) {
+        let (a, b) = (&w[0], &w[1]);
+        let dt = b.t - a.t;
+        for h in 0..a.len().min(b.len()) {
+            let adv = b.s[h] - a.s[h];
+            let scale = 1f64.max(a.s[h].abs()).max(b.s[h].abs());
+            let trapezoid = 0.5 * (a.speed[h] + b.speed[h]) * dt;
+            if adv >= -1e-9 * scale && (adv - trapezoid).abs() <= 0.5 * a.speed[h].max(b.speed[h]) * dt + 1e-9 * scale {
+                continue;
+            }
+            let n = 64;
+            let mut fine = 0.0;
+            let mut travel = 0.0;
+            let mut prev = a.clone();
+            for k in 1..=n {
+                let t = if k == n { b.t } else { a.t + dt * k as f64 / n as f64 };
+                let mut st = ChainState::default();
+                if model.partial_state_into(t, a.len() - 1, Some(&prev), &mut st).is_err() {
+                    return Err(TestCaseError::fail(format!(
+                        "no state at t = {t} inside the table\n{text}"
+                    )));
+                }
+                let piece = 0.5 * (prev.speed[h] + st.speed[h]) * (t - prev.t);
+                fine += piece;
+                travel += piece.abs();
+                prev = st;
+            }
+            prop_assert!(
+                (adv - fine).abs() <= 0.02 * travel + 1e-6 * scale,
+                "handle {h} jumps between t = {} and {}: advance {adv} m, its speeds allow {fine} m\n{text}",
+                a.t,
+                b.t
             );
         }
     }
@@ -551,6 +632,7 @@ fn pipeline(text: &str, engine: bool) -> Result<Outcome, TestCaseError> {
     let outcome = match run_analytic(&scene) {
         Ok(report) => {
             check_states(&scene, &report.states, text)?;
+            check_motion(&scene, &report.states, text)?;
             if let Some(c) = &report.contact {
                 check_states(&scene, std::slice::from_ref(&c.state), text)?;
                 prop_assert!(c.time.is_finite() && c.boards.0 < c.boards.1);
@@ -750,7 +832,7 @@ proptest! {
 
     /// A few small scenes through the engine model as well, over a short span.
     #[test]
-    fn small_scenes_also_run_in_the_engine(mut s in spec(), count in 0i64..6, span in 0.0f64..1.5) {
+    fn small_scenes_also_run_in_the_engine(mut s in spec(), count in 0i128..6, span in 0.0f64..1.5) {
         s.dragon = match s.dragon {
             Dragon::Standard { head, body, tail, width, hole, .. } =>
                 Dragon::Standard { head, body, tail, count, width, hole },
@@ -838,7 +920,7 @@ fn each_hostile_value_in_each_numeric_field_is_handled() {
             tried += 1;
         }
     }
-    assert_eq!(tried, fields.len() * 13);
+    assert_eq!(tried, fields.len() * (HOSTILE.len() + 3));
     eprintln!(
         "hostile values: {tried} cases: {} refused by validation, {} stopped by the model, {} ran",
         counts[0], counts[1], counts[2]
@@ -876,7 +958,7 @@ fn the_found_failures_are_refused_at_their_field() {
         (
             "Scene(path: Spiral(pitch: 1e300), head: (start: Turn(16.0)), time: (start: 0.0, end: 1.0),\n\
              study: Trajectory())",
-            "path",
+            "path.pitch",
         ),
     ];
     for (text, field) in cases {
@@ -912,5 +994,5 @@ fn a_double_spiral_with_a_huge_circle_is_refused() {
     let Err(e) = parse_scene(text, FILE) else {
         panic!("accepted: {text}")
     };
-    assert!(e.to_string().contains("field `path.pitch`"), "{e}");
+    assert!(e.to_string().contains("field `path.circle_radius`"), "{e}");
 }

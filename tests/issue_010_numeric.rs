@@ -168,6 +168,20 @@ fn paths_the_chain_cannot_follow_are_refused_with_time_handle_and_field() {
     );
 }
 
+/// Found by the property tests: a short dragon on a turnaround whose
+/// handle 1 jumps forward 0.45 m at t = 75.246 s with positive speeds at
+/// every sample (a new first root appears ahead of it, where its speed is
+/// unbounded); the trapezoid rule on the samples' speeds covered the jump.
+#[test]
+fn a_handle_that_jumps_forward_with_positive_speeds_is_refused() {
+    let text = "Scene(dragon: Standard(head_length: 3.112780373948409, body_length: 0.6, tail_length: 0.6, \
+                body_count: 0, width: 0.05, hole_offset: 0.06516005983429636), \
+                path: Turnaround(pitch: 1.9981008046623787, circle_radius: 3.633138790533186, \
+                ratio: 1.4716289726099603), head: (start: ArcLength(-64.02839675212252)), \
+                time: (start: -25.109597512063445, end: 75.8159543245495), study: Trajectory())";
+    refused(&["run"], text, "path.circle_radius", &["t = 75.24", "jumps"]);
+}
+
 #[test]
 fn a_circle_tighter_than_a_board_blames_its_radius_not_the_start() {
     refused(

@@ -20,13 +20,18 @@
 //! with speeds v_h has Δs = ∫v_h dt, which the trapezoid rule E matches up
 //! to O(Δt³·v̈). The interval is accepted when
 //! |Δs − E| ≤ `rel`·max(v_h(t₀), v_h(t₁))·Δt + `abs`·max(1, |s_h|) and
-//! Δs ≥ −`abs`·max(1, |s_h|). An interval that fails is bisected (the model
-//! solves its midpoint) and both halves are checked again: a smooth motion
-//! passes once the halves are short enough (the mismatch falls as Δt³,
-//! the allowance as Δt), while a jump keeps its size as Δt → 0 and is
-//! reported once the interval is shorter than `time_tol`, with the handle,
-//! its advance and the bracket in time. Near a fold the speed grows like
-//! 1/√(t_f − t), so intervals there fail too and lead to the fold.
+//! Δs ≥ −`abs`·max(1, |s_h|), and the speed changes by no more than half:
+//! |v_h(t₁) − v_h(t₀)| ≤ max(v_h(t₀), v_h(t₁))/2 + |v_head|/100. An interval
+//! that fails is bisected (the model solves its midpoint) and both halves
+//! are checked again: a smooth motion passes once the halves are short
+//! enough (the mismatch falls as Δt³, the allowance as Δt, the speed change
+//! as Δt), while a jump keeps its size as Δt → 0 and is reported once the
+//! interval is shorter than `time_tol`, with the handle, its advance and
+//! the bracket in time. The speed test matters where a new first root
+//! appears (a fold ahead of the handle): the handle jumps to it, and its
+//! speed just after is unbounded (∝ 1/√(t − t_f)), which on a coarse
+//! interval makes the trapezoid rule cover the jump; the interval across
+//! t_f keeps failing the speed test at every scale and leads to the fold.
 //!
 //! Guarantee and its limit: every reported discontinuity is real to
 //! `time_tol` (the bracket is that short, and a continuous motion cannot
@@ -86,6 +91,28 @@ pub enum Discontinuity {
         /// Its speed (m/s).
         speed: MeterPerSecond,
     },
+    /// A handle's speed changes by more than half over an interval no
+    /// longer than `time_tol`: it grows without bound there, as a chord
+    /// turns tangent to the path (where a new first root appears, at
+    /// infinite speed, and the handle jumps to it).
+    #[error(
+        "between t = {t0} s and t = {t1} s the speed of handle {handle} changes from {v0:.6} to {v1:.6} m/s, \
+         at arc length {s0:.6} m"
+    )]
+    Singular {
+        /// Start of the bracket (s).
+        t0: Second,
+        /// End of the bracket (s).
+        t1: Second,
+        /// Handle (0 = head).
+        handle: usize,
+        /// Its arc length at `t0` (m).
+        s0: Meter,
+        /// Its speed at `t0` (m/s).
+        v0: MeterPerSecond,
+        /// Its speed at `t1` (m/s).
+        v1: MeterPerSecond,
+    },
     /// A handle's advance over an interval no longer than `time_tol`
     /// disagrees with its speeds: it jumps along the path.
     #[error(
@@ -112,14 +139,16 @@ impl Discontinuity {
     /// The handle concerned.
     pub fn handle(&self) -> usize {
         match self {
-            Discontinuity::BadSpeed { handle, .. } | Discontinuity::Jump { handle, .. } => *handle,
+            Discontinuity::BadSpeed { handle, .. }
+            | Discontinuity::Jump { handle, .. }
+            | Discontinuity::Singular { handle, .. } => *handle,
         }
     }
     /// The time concerned (s): the sample, or the start of the bracket.
     pub fn time(&self) -> Second {
         match self {
             Discontinuity::BadSpeed { t, .. } => *t,
-            Discontinuity::Jump { t0, .. } => *t0,
+            Discontinuity::Jump { t0, .. } | Discontinuity::Singular { t0, .. } => *t0,
         }
     }
 }
@@ -138,24 +167,36 @@ fn bad_speed(st: &ChainState) -> Option<Discontinuity> {
         })
 }
 
-/// The first handle whose advance from `a` to `b` breaks the criterion of
-/// the module docs, as a [`Discontinuity::Jump`] over `[a.t, b.t]`.
+/// The first handle whose motion from `a` to `b` breaks the criterion of
+/// the module docs: as a [`Discontinuity::Jump`] if its advance disagrees
+/// with its speeds, else as a [`Discontinuity::Singular`] if its speed
+/// changes by more than half the larger end speed (plus 1 % of the head's).
 fn mismatch(a: &ChainState, b: &ChainState, opts: &ContinuityOptions) -> Option<Discontinuity> {
     let dt = b.t - a.t;
+    let floor = 0.01 * a.speed.first().map_or(1.0, |v| v.abs());
     (0..a.len().min(b.len())).find_map(|h| {
         let (v0, v1) = (a.speed[h], b.speed[h]);
         let advance = b.s[h] - a.s[h];
         let expected = 0.5 * (v0 + v1) * dt;
         let round = opts.abs * 1f64.max(a.s[h].abs()).max(b.s[h].abs());
         let allow = opts.rel * v0.max(v1) * dt + round;
-        let ok = advance >= -round && (advance - expected).abs() <= allow;
-        (!ok).then_some(Discontinuity::Jump {
+        if !(advance >= -round && (advance - expected).abs() <= allow) {
+            return Some(Discontinuity::Jump {
+                t0: a.t,
+                t1: b.t,
+                handle: h,
+                s0: a.s[h],
+                advance,
+                expected,
+            });
+        }
+        ((v1 - v0).abs() > 0.5 * v0.max(v1) + floor).then_some(Discontinuity::Singular {
             t0: a.t,
             t1: b.t,
             handle: h,
             s0: a.s[h],
-            advance,
-            expected,
+            v0,
+            v1,
         })
     })
 }
