@@ -4,7 +4,7 @@
 //! behind) are reported against the scene field that caused them.
 
 use crate::analytic::{
-    check_continuity, first_contact, min_separation, AnalyticModel, ContactOptions, ContinuityOptions, Discontinuity,
+    check_continuity, first_contact, first_overlap, AnalyticModel, ContactOptions, ContinuityOptions, Discontinuity,
     HeadError, HeadMotion, ModelError,
 };
 use crate::chain::{ChainError, ChainState};
@@ -246,7 +246,7 @@ pub fn check_start_clear(scene: &Scene, model: &AnalyticModel<'_>, start: &Chain
     if !scene.study.refuses_start_overlap() {
         return Ok(());
     }
-    let Some(g) = min_separation(model, start, 0.0).filter(|g| g.gap < 0.0) else {
+    let Some(g) = first_overlap(model, start) else {
         return Ok(());
     };
     let (a, b) = g.boards;

@@ -878,6 +878,70 @@ proptest! {
     }
 }
 
+/// A valid scene with a placeholder for each number (see [`DEFAULTS`]).
+const TEMPLATE: &str = "Scene(dragon: Standard(head_length: HEAD, body_length: BODY, body_count: 5, width: WIDTH, \
+                        hole_offset: HOLE), path: Spiral(pitch: PITCH, rotation: ROT), \
+                        head: (speed: SPEED, start: Turn(TURN)), time: (start: T0, end: T1, step: STEP), \
+                        study: Trajectory(report_times: [RT]), outputs: (xlsx: \"r\"), engine: (step_hz: HZ))";
+
+/// The placeholders of [`TEMPLATE`] and their valid values.
+const DEFAULTS: [(&str, &str); 13] = [
+    ("PITCH", "0.55"),
+    ("ROT", "0.0"),
+    ("SPEED", "1.0"),
+    ("TURN", "16.0"),
+    ("T0", "0.0"),
+    ("T1", "3.0"),
+    ("STEP", "1.0"),
+    ("HEAD", "3.41"),
+    ("BODY", "2.2"),
+    ("WIDTH", "0.3"),
+    ("HOLE", "0.275"),
+    ("HZ", "120.0"),
+    ("RT", "1.0"),
+];
+
+/// [`TEMPLATE`] with the given placeholders set, the rest at their defaults.
+fn filled(values: &[(&str, f64)]) -> String {
+    let mut text = TEMPLATE.to_string();
+    for (k, d) in DEFAULTS {
+        let v = values
+            .iter()
+            .find(|(f, _)| *f == k)
+            .map_or(d.to_string(), |(_, v)| ron(*v));
+        text = text.replace(k, &v);
+    }
+    text
+}
+
+/// Pairs of fields whose product (an area, a distance, an arc length)
+/// overflows double precision when both are huge: each is refused at a
+/// field or runs cleanly.
+#[test]
+fn overflowing_products_of_two_fields_are_handled() {
+    let pairs = [
+        ("WIDTH", "BODY"),
+        ("WIDTH", "HEAD"),
+        ("HEAD", "BODY"),
+        ("PITCH", "TURN"),
+        ("PITCH", "BODY"),
+        ("SPEED", "T1"),
+        ("SPEED", "T0"),
+        ("STEP", "T1"),
+    ];
+    let mut tried = 0;
+    for (f, g) in pairs {
+        for v in [1e155, 1e200, 1.3e154, 1e300] {
+            for w in [v, 1.0 / v] {
+                let text = filled(&[(f, v), (g, w)]);
+                pipeline(&text, false).unwrap_or_else(|e| panic!("{f} = {v}, {g} = {w}: {e}"));
+                tried += 1;
+            }
+        }
+    }
+    eprintln!("overflowing products: {tried} cases");
+}
+
 /// The hostile values one at a time, each in the field it is hostile to,
 /// on an otherwise valid scene: every one is refused or runs cleanly.
 #[test]
@@ -885,35 +949,11 @@ fn each_hostile_value_in_each_numeric_field_is_handled() {
     let fields = [
         "PITCH", "ROT", "SPEED", "TURN", "T0", "T1", "STEP", "HEAD", "BODY", "WIDTH", "HOLE", "HZ", "RT",
     ];
-    let template = "Scene(dragon: Standard(head_length: HEAD, body_length: BODY, body_count: 5, width: WIDTH, \
-                    hole_offset: HOLE), path: Spiral(pitch: PITCH, rotation: ROT), \
-                    head: (speed: SPEED, start: Turn(TURN)), time: (start: T0, end: T1, step: STEP), \
-                    study: Trajectory(report_times: [RT]), outputs: (xlsx: \"r\"), engine: (step_hz: HZ))";
-    let defaults = [
-        ("PITCH", "0.55"),
-        ("ROT", "0.0"),
-        ("SPEED", "1.0"),
-        ("TURN", "16.0"),
-        ("T0", "0.0"),
-        ("T1", "3.0"),
-        ("STEP", "1.0"),
-        ("HEAD", "3.41"),
-        ("BODY", "2.2"),
-        ("WIDTH", "0.3"),
-        ("HOLE", "0.275"),
-        ("HZ", "120.0"),
-        ("RT", "1.0"),
-    ];
     let mut tried = 0;
     let mut counts = [0usize; 3];
     for field in fields {
         for &v in HOSTILE.iter().chain(&[1e6, -1e6, 1e15]) {
-            let mut text = template.to_string();
-            let hostile = ron(v);
-            for (k, d) in defaults {
-                text = text.replace(k, if k == field { &hostile } else { d });
-            }
-            match pipeline(&text, false) {
+            match pipeline(&filled(&[(field, v)]), false) {
                 Ok(outcome) => counts[outcome as usize] += 1,
                 Err(e) => panic!("{field} = {v}: {e}"),
             }

@@ -272,3 +272,46 @@ fn question_4_still_loads() {
     let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/q4_turnaround.ron")).unwrap();
     parse_scene(&text, "q4.ron").unwrap();
 }
+
+/// Refusing a 99,998-board dragon wound 440 times round a 60 m circle took
+/// 3.9 GB (the start check collected every pair of boards whose discs
+/// meet, billions of them): it must now be refused under a 500 MB
+/// address-space limit, naming the overlap.
+#[cfg(target_os = "linux")]
+#[test]
+fn refusing_a_dragon_wound_on_itself_costs_bounded_memory() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("s.ron");
+    std::fs::write(
+        &file,
+        scene(
+            "Standard(body_count: 99996)",
+            "Circle(radius: 60.0, laps: 1000)",
+            "(speed: 1.0, start: Fit)",
+            "(start: 0.0, end: 1.0, step: 1.0)",
+            "Trajectory()",
+        ),
+    )
+    .unwrap();
+    let out = dir.path().join("out");
+    std::process::Command::new("sh")
+        .args([
+            "-c",
+            "ulimit -v 500000 && exec \"$0\" \"$@\"",
+            env!("CARGO_BIN_EXE_benchdragon"),
+            "run",
+        ])
+        .arg(&file)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .map(|o| {
+            let err = String::from_utf8_lossy(&o.stderr);
+            assert_eq!(o.status.code(), Some(1), "{err}");
+            assert!(
+                err.contains("field `head.start`") && err.contains("overlap by"),
+                "{err}"
+            );
+        })
+        .unwrap();
+}

@@ -74,6 +74,7 @@ impl DiscGrid {
     }
 
     /// Number of discs.
+    #[cfg(test)]
     pub fn len(&self) -> usize {
         self.discs.len()
     }
@@ -110,7 +111,9 @@ impl DiscGrid {
         }
     }
 
-    /// All pairs (a, b), b ≥ a + `skip`, within the margin, sorted.
+    /// All pairs (a, b), b ≥ a + `skip`, within the margin, sorted (the
+    /// brute-force reference in the tests; the models stream the pairs).
+    #[cfg(test)]
     pub fn pairs(&self, skip: usize, out: &mut Vec<(usize, usize)>) {
         out.clear();
         for a in 0..self.len() {

@@ -10,7 +10,7 @@ mod frame;
 mod model;
 mod shift;
 
-pub use self::collision::{first_contact, min_separation, Contact, ContactOptions, PairGap};
+pub use self::collision::{first_contact, first_overlap, min_separation, Contact, ContactOptions, PairGap};
 pub use self::continuity::{check_continuity, ContinuityOptions, Discontinuity};
 // Head motion is shared with the engine model; re-exported here for convenience.
 pub use self::model::{AnalyticModel, ModelError};
