@@ -191,12 +191,18 @@ pub fn check_continuous(scene: &Scene, model: &AnalyticModel<'_>, states: &[Chai
         ),
         e => model_error(scene, e),
     })?;
-    let Some(d) = found else {
-        return Ok(());
-    };
+    match found {
+        Some(d) => Err(continuity_error(scene, &d)),
+        None => Ok(()),
+    }
+}
+
+/// A [`Discontinuity`] in the scene's terms: the time, the handle and the
+/// field that sets how tightly the path turns.
+pub fn continuity_error(scene: &Scene, d: &Discontinuity) -> SceneError {
     let h = d.handle();
     let name = scene.dragon.handle_name_en(h);
-    let what = match &d {
+    let what = match d {
         Discontinuity::BadSpeed { t, speed, .. } if speed.is_finite() => format!(
             "at t = {t} s handle {h} ({name}) would move backwards along the path, at {speed:.6} m/s: the board \
              ahead of it turns back towards it"
@@ -228,14 +234,14 @@ pub fn check_continuous(scene: &Scene, model: &AnalyticModel<'_>, states: &[Chai
             )
         }
     };
-    Err(scene.error(
+    scene.error(
         scene.turn_field,
         format!(
             "{what}, so no motion keeps every handle on the path there. The path turns too tightly for the \
              boards: change `{}` (a wider turn) or use shorter boards",
             scene.turn_field
         ),
-    ))
+    )
 }
 
 /// Refuses a start at which two non-neighbour boards overlap, for studies
@@ -466,6 +472,7 @@ fn scurve_figures(scene: &Scene, report: &mut Report) {
 pub fn study_error(scene: &Scene, e: StudyError) -> SceneError {
     match e {
         StudyError::Model(m) => model_error(scene, m),
+        StudyError::Discontinuous(d) => continuity_error(scene, &d),
         other => scene.error("study", other),
     }
 }
@@ -508,9 +515,15 @@ pub fn model_error(scene: &Scene, e: ModelError) -> SceneError {
                 scene.dragon.handle_name_en(handle)
             ),
         ),
-        ModelError::Chain { t, source } => {
-            scene.error("path", format!("at t = {t} s the chain cannot be placed: {source}"))
-        }
+        ModelError::Chain { t, source } => scene.error(
+            scene.turn_field,
+            format!(
+                "at t = {t} s the chain cannot be placed: {source}; the path turns too tightly for the boards \
+                 there: change `{}` (a wider turn) or use shorter boards",
+                scene.turn_field
+            ),
+        ),
+
         e @ ModelError::SearchStalled { .. } => scene.error("path", e),
     }
 }

@@ -21,7 +21,7 @@ pub use self::turnaround::{
     q4_trajectory, shortening_study, ShorteningOptions, ShorteningRow, ShorteningStudy, TurnaroundTrajectory,
 };
 
-use crate::analytic::ModelError;
+use crate::analytic::{Discontinuity, ModelError};
 use crate::turnaround::TurnaroundError;
 
 /// Why a study could not be completed.
@@ -33,6 +33,11 @@ pub enum StudyError {
     /// The turnaround could not be built.
     #[error(transparent)]
     Turnaround(#[from] TurnaroundError),
+    /// The dragon does not move continuously over the passage studied (a
+    /// handle jumps, walks backwards, or its speed is unbounded), so no
+    /// figure of its speeds means anything.
+    #[error("the dragon cannot follow the path: {0}")]
+    Discontinuous(Discontinuity),
     /// A search found no sign change where one was needed.
     #[error("{what}: no sign change on [{lo}, {hi}]")]
     NoBracket {

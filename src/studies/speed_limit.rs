@@ -25,7 +25,7 @@
 use super::minimize::brent_max;
 use super::turnaround::turnaround_model;
 use super::StudyError;
-use crate::analytic::{AnalyticModel, ModelError};
+use crate::analytic::{check_continuity, AnalyticModel, ContinuityOptions, ModelError};
 use crate::chain::ChainState;
 use crate::dragon::DragonSpec;
 use crate::path::CompositePath;
@@ -125,6 +125,17 @@ pub fn max_head_speed(
 ) -> Result<SpeedLimitResult, StudyError> {
     let model = turnaround_model(path, dragon, 1.0);
     let (_, t_end) = super::turnaround::passage_window(&model, scurve_length, 0.0, opts.tail_clearance)?;
+    // The ratios mean something only if every handle moves continuously over
+    // the passage: checked on a 1 s table of the whole chain.
+    let m = ((t_end - opts.t_start).ceil().max(1.0)) as usize;
+    let check_times: Vec<Second> = (0..=m)
+        .map(|k| opts.t_start + (t_end - opts.t_start) * k as f64 / m as f64)
+        .collect();
+    let table = model.trajectory(&check_times)?;
+    if let Some(d) = check_continuity(&model, &table, &ContinuityOptions::default())? {
+        return Err(StudyError::Discontinuous(d));
+    }
+    drop(table);
     let n = ((t_end - opts.t_start) / opts.sample_dt).ceil() as usize;
     let times: Vec<Second> = (0..=n)
         .map(|k| opts.t_start + (t_end - opts.t_start) * k as f64 / n as f64)
