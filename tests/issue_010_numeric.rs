@@ -117,6 +117,30 @@ fn subnormal_and_huge_values_are_refused_at_their_field_without_a_panic() {
         &run,
         &scene(
             "Standard()",
+            "Turnaround(pitch: 1.7)",
+            "(speed: 1.0, start: ArcLength(0.0))",
+            "(start: 0.0, end: 1.0)",
+            "Turnaround(ratios: [1.0], entry_radii: [5e-324])",
+        ),
+        "study.entry_radii",
+        &[],
+    );
+    refused(
+        &run,
+        &scene(
+            "Standard()",
+            "Spiral(pitch: 0.55)",
+            "(speed: 1.0, start: Turn(16.0))",
+            "(start: 0.0, end: 0.0)",
+            "MinPitch(circle_radius: 5e-324, scan: (0.4, 0.6), scan_step: 0.05, tolerance: 1e-6)",
+        ),
+        "study.circle_radius",
+        &[],
+    );
+    refused(
+        &run,
+        &scene(
+            "Standard()",
             "Circle(radius: 1e200)",
             "(speed: 1.0, start: Fit)",
             "(start: 0.0, end: 1.0, step: 1.0)",

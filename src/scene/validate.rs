@@ -343,12 +343,9 @@ impl Checker<'_> {
                 let PathConfig::Spiral { .. } = c.path else {
                     return Err(self.err("study", "MinPitch searches the pitch of a Spiral path"));
                 };
-                let r = self.num(
-                    "study.circle_radius",
-                    *circle_radius,
-                    *circle_radius > 0.0,
-                    "must be > 0 m",
-                )?;
+                let r = self.size("study.circle_radius", *circle_radius, false, "the circle radius")?;
+                self.size("study.scan", scan.0, false, "the scan's start")?;
+                self.size("study.scan", scan.1, false, "the scan's end")?;
                 let lo = self.num("study.scan", scan.0, scan.0 > 0.0, "the scan must start above 0 m")?;
                 let hi = self.num("study.scan", scan.1, scan.1 > lo, "the scan must end above its start")?;
                 let step = self.num("study.scan_step", *scan_step, *scan_step > 0.0, "must be > 0 m")?;
@@ -387,7 +384,7 @@ impl Checker<'_> {
                     self.ratio("study.ratios", k)?;
                 }
                 for &r in entry_radii {
-                    self.num("study.entry_radii", r, r > 0.0, "entry radii must be > 0 m")?;
+                    self.size("study.entry_radii", r, false, "an entry radius")?;
                 }
                 let shortening = (!ratios.is_empty()).then(|| ShorteningOptions {
                     pitch: sc.spec.pitch,
