@@ -378,11 +378,15 @@ pub fn run_engine_with_progress(scene: &Scene, progress: &dyn Fn(f64)) -> Result
             ));
         }
         Study::Trajectory { report_times, .. } | Study::Turnaround { report_times, .. } => {
+            let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head());
             if scene.study.refuses_start_overlap() {
-                let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head());
                 let start = model.state(t_min).map_err(|e| model_error(scene, e))?;
                 check_start_clear(scene, &model, &start)?;
             }
+            // A motion the chain cannot follow is refused in the scene's
+            // terms before the engine stops on a joint gap.
+            let table = model.trajectory(&scene.times).map_err(|e| model_error(scene, e))?;
+            check_continuous(scene, &model, &table)?;
             let mut engine = new_engine()?;
             report.states = run_sampled(&mut engine, &scene.times, progress).map_err(|e| engine_error(scene, e))?;
             note(&engine);

@@ -206,6 +206,18 @@ fn a_handle_that_jumps_forward_with_positive_speeds_is_refused() {
     refused(&["run"], text, "path.circle_radius", &["t = 75.24", "jumps"]);
 }
 
+/// The engine model is refused the same motion, in the same terms, before
+/// it stops on a joint gap.
+#[test]
+fn the_engine_model_refuses_the_same_paths_at_the_same_field() {
+    refused(
+        &["run", "--model", "engine"],
+        &turnaround_scene("pitch: 1.7, circle_radius: 0.5"),
+        "path.circle_radius",
+        &["backwards"],
+    );
+}
+
 #[test]
 fn a_circle_tighter_than_a_board_blames_its_radius_not_the_start() {
     refused(
