@@ -704,8 +704,9 @@ impl Checker<'_> {
             value,
             (lo..=MAX_SIZE).contains(&value),
             &format!(
-                "{what} must lie in {lo:e}..={MAX_SIZE:e} m (the model places handles to 1e-9 m; above a million \
-                 kilometres products of sizes approach double precision's range)"
+                "{what} must lie in {lo:e}..={MAX_SIZE:e} m (the model places handles to 1e-9 m and cannot \
+                 resolve less; a million kilometres is beyond any dance and keeps products of sizes far from \
+                 overflowing)"
             ),
         )
     }
