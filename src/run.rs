@@ -4,7 +4,8 @@
 //! behind) are reported against the scene field that caused them.
 
 use crate::analytic::{
-    first_contact, min_separation, AnalyticModel, ContactOptions, HeadError, HeadMotion, ModelError,
+    check_continuity, first_contact, first_overlap, AnalyticModel, ContactOptions, ContinuityOptions, Discontinuity,
+    HeadError, HeadMotion, ModelError,
 };
 use crate::chain::{ChainError, ChainState};
 use crate::engine::{EngineError, EngineModel};
@@ -171,7 +172,83 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
     for st in report.states.iter().chain(report.contact.as_ref().map(|c| &c.state)) {
         check_chain(scene, st)?;
     }
+    check_continuous(scene, &model, &report.states)?;
     Ok(report)
+}
+
+/// Refuses a table in which a handle jumps along the path, moves backwards
+/// or has a speed that is not finite ([`check_continuity`]), naming the
+/// time, the handle and the scene field that sets how tightly the path
+/// turns.
+pub fn check_continuous(scene: &Scene, model: &AnalyticModel<'_>, states: &[ChainState]) -> Result<(), SceneError> {
+    let found = check_continuity(model, states, &ContinuityOptions::default()).map_err(|e| match e {
+        // Between two samples the first root vanished: the same fold.
+        ModelError::Chain {
+            t,
+            source: ChainError::NoRoot { handle, .. },
+        } => scene.error(
+            scene.turn_field,
+            format!(
+                "at t = {t:.9} s, between two samples, handle {handle} ({}) has no place on the path at its \
+                 board's spacing behind the handle ahead: the chord turns tangent to the path and the handle jumps. \
+                 The path turns too tightly for the boards: change `{}` (a wider turn) or use shorter boards",
+                scene.dragon.handle_name_en(handle),
+                scene.turn_field
+            ),
+        ),
+        e => model_error(scene, e),
+    })?;
+    match found {
+        Some(d) => Err(continuity_error(scene, &d)),
+        None => Ok(()),
+    }
+}
+
+/// A [`Discontinuity`] in the scene's terms: the time, the handle and the
+/// field that sets how tightly the path turns.
+pub fn continuity_error(scene: &Scene, d: &Discontinuity) -> SceneError {
+    let h = d.handle();
+    let name = scene.dragon.handle_name_en(h);
+    let what = match d {
+        Discontinuity::BadSpeed { t, speed, .. } if speed.is_finite() => format!(
+            "at t = {t} s handle {h} ({name}) would move backwards along the path, at {speed:.6} m/s: the board \
+             ahead of it turns back towards it"
+        ),
+        Discontinuity::BadSpeed { t, speed, .. } => format!("at t = {t} s handle {h} ({name}) has speed {speed}"),
+        Discontinuity::Singular { t0, t1, s0, v0, v1, .. } => {
+            let p = scene.path.point(*s0);
+            format!(
+                "between t = {t0:.9} s and t = {t1:.9} s the speed of handle {h} ({name}) near ({:.3}, {:.3}) m \
+                 changes from {v0:.3} to {v1:.3} m/s: the chord of the board ahead turns tangent to the path and \
+                 the handle jumps",
+                p.x, p.y
+            )
+        }
+        Discontinuity::Jump {
+            t0,
+            t1,
+            s0,
+            advance,
+            expected,
+            ..
+        } => {
+            let p = scene.path.point(*s0);
+            format!(
+                "between t = {t0:.9} s and t = {t1:.9} s handle {h} ({name}) jumps {advance:.6} m along the path \
+                 from ({:.3}, {:.3}) m, where its speeds allow {expected:.3e} m: the chord of the board ahead \
+                 turns tangent to the path",
+                p.x, p.y
+            )
+        }
+    };
+    scene.error(
+        scene.turn_field,
+        format!(
+            "{what}, so no motion keeps every handle on the path there. The path turns too tightly for the \
+             boards: change `{}` (a wider turn) or use shorter boards",
+            scene.turn_field
+        ),
+    )
 }
 
 /// Refuses a start at which two non-neighbour boards overlap, for studies
@@ -182,7 +259,7 @@ pub fn check_start_clear(scene: &Scene, model: &AnalyticModel<'_>, start: &Chain
     if !scene.study.refuses_start_overlap() {
         return Ok(());
     }
-    let Some(g) = min_separation(model, start, 0.0).filter(|g| g.gap < 0.0) else {
+    let Some(g) = first_overlap(model, start) else {
         return Ok(());
     };
     let (a, b) = g.boards;
@@ -297,11 +374,15 @@ pub fn run_engine_with_progress(scene: &Scene, progress: &dyn Fn(f64)) -> Result
             ));
         }
         Study::Trajectory { report_times, .. } | Study::Turnaround { report_times, .. } => {
+            let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head());
             if scene.study.refuses_start_overlap() {
-                let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head());
                 let start = model.state(t_min).map_err(|e| model_error(scene, e))?;
                 check_start_clear(scene, &model, &start)?;
             }
+            // A motion the chain cannot follow is refused in the scene's
+            // terms before the engine stops on a joint gap.
+            let table = model.trajectory(&scene.times).map_err(|e| model_error(scene, e))?;
+            check_continuous(scene, &model, &table)?;
             let mut engine = new_engine()?;
             report.states = run_sampled(&mut engine, &scene.times, progress).map_err(|e| engine_error(scene, e))?;
             note(&engine);
@@ -408,6 +489,7 @@ fn scurve_figures(scene: &Scene, report: &mut Report) {
 pub fn study_error(scene: &Scene, e: StudyError) -> SceneError {
     match e {
         StudyError::Model(m) => model_error(scene, m),
+        StudyError::Discontinuous(d) => continuity_error(scene, &d),
         other => scene.error("study", other),
     }
 }
@@ -450,9 +532,15 @@ pub fn model_error(scene: &Scene, e: ModelError) -> SceneError {
                 scene.dragon.handle_name_en(handle)
             ),
         ),
-        ModelError::Chain { t, source } => {
-            scene.error("path", format!("at t = {t} s the chain cannot be placed: {source}"))
-        }
+        ModelError::Chain { t, source } => scene.error(
+            scene.turn_field,
+            format!(
+                "at t = {t} s the chain cannot be placed: {source}; the path turns too tightly for the boards \
+                 there: change `{}` (a wider turn) or use shorter boards",
+                scene.turn_field
+            ),
+        ),
+
         e @ ModelError::SearchStalled { .. } => scene.error("path", e),
     }
 }

@@ -19,8 +19,10 @@
 //! (set `PROPTEST_RNG_SEED` to replay one); the failures found so far are
 //! kept as plain tests at the end of the file.
 
+use benchdragon::analytic::AnalyticModel;
+use benchdragon::chain::ChainState;
 use benchdragon::output::report_files;
-use benchdragon::run::{run_analytic, run_engine};
+use benchdragon::run::{head_motion, run_analytic, run_engine};
 use benchdragon::scene::{parse_scene, Labels, Scene, SceneError};
 use proptest::prelude::*;
 use proptest::test_runner::Config;
@@ -34,8 +36,11 @@ const CASE_LIMIT: Duration = Duration::from_secs(20);
 /// Largest samples × handles a generated scene asks for (keeps cases fast).
 const CELL_BUDGET: usize = 4_000;
 
-/// Values a user should not write but can: zero, signs, non-finite, extremes.
-const HOSTILE: [f64; 10] = [
+/// Values a user should not write but can: zero, signs, non-finite,
+/// extremes, subnormals (5e-324, whose reciprocal overflows), the smallest
+/// normal number, and sizes whose products overflow (1e155² and 1e200²
+/// exceed f64::MAX).
+const HOSTILE: [f64; 16] = [
     0.0,
     -0.0,
     -1.0,
@@ -46,6 +51,12 @@ const HOSTILE: [f64; 10] = [
     -1e300,
     1e-300,
     1e-9,
+    5e-324,
+    -5e-324,
+    f64::MIN_POSITIVE,
+    1e155,
+    1e200,
+    -1e200,
 ];
 
 /// A number: mostly in `lo..hi`, one time in 40 hostile (a scene has about
@@ -73,7 +84,7 @@ enum Dragon {
         head: f64,
         body: f64,
         tail: f64,
-        count: i64,
+        count: i128,
         width: f64,
         hole: f64,
     },
@@ -290,12 +301,24 @@ impl Spec {
 
 /// Board counts: mostly a handful, sometimes hundreds, rarely thousands or
 /// hostile.
-fn body_count() -> impl Strategy<Value = i64> {
+/// hostile: negative, just over the limit, 2^53 + 1 (the first integer a
+/// double cannot hold), u64::MAX and one less (their sum with 2 overflows),
+/// and 1e20 (beyond u64).
+fn body_count() -> impl Strategy<Value = i128> {
     prop_oneof![
-        30 => 0i64..12,
-        6 => 12i64..250,
-        1 => 250i64..5_000,
-        1 => prop::sample::select(vec![-1i64, 99_999, 100_000, 1 << 40]),
+        30 => 0i128..12,
+        6 => 12i128..250,
+        1 => 250i128..5_000,
+        2 => prop::sample::select(vec![
+            -1i128,
+            99_999,
+            100_000,
+            1 << 40,
+            (1 << 53) + 1,
+            u64::MAX as i128 - 1,
+            u64::MAX as i128,
+            100_000_000_000_000_000_000,
+        ]),
     ]
 }
 
@@ -473,7 +496,7 @@ fn check_error(e: &SceneError, text: &str) -> Result<(), TestCaseError> {
 
 /// Every state's handles are finite and each board's chord equals its
 /// handle spacing to 1e-9 m, scaled by the size of the numbers involved.
-fn check_states(scene: &Scene, states: &[benchdragon::chain::ChainState], text: &str) -> Result<(), TestCaseError> {
+fn check_states(scene: &Scene, states: &[ChainState], text: &str) -> Result<(), TestCaseError> {
     let spacings = scene.dragon.spacings();
     for st in states {
         prop_assert_eq!(st.len(), spacings.len() + 1);
@@ -501,6 +524,64 @@ fn check_states(scene: &Scene, states: &[benchdragon::chain::ChainState], text: 
                 chord,
                 l,
                 text
+            );
+        }
+    }
+    Ok(())
+}
+
+/// Every handle of a table moves forward continuously: speeds finite and
+/// ≥ 0, and each handle's advance between samples what its speeds allow.
+///
+/// Independent of the crate's detector (which bisects): an interval whose
+/// advance differs from the trapezoid rule on its end speeds by more than
+/// half the faster end's travel is resampled at 64 equal substeps with the
+/// model, and the advance must then match the finer trapezoid sum to 2 %
+/// of the distance travelled plus 1e-6 m. A jump does not shrink with the
+/// substeps, a smooth motion's error falls as their square.
+fn check_motion(scene: &Scene, states: &[ChainState], text: &str) -> Result<(), TestCaseError> {
+    let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head_motion(scene));
+    for st in states {
+        for (h, &v) in st.speed.iter().enumerate() {
+            prop_assert!(
+                v.is_finite() && v >= -1e-9 * st.speed[0].abs(),
+                "handle {h} at t = {} has speed {v}\n{text}",
+                st.t
+            );
+        }
+    }
+    for w in states.windows(2) {
+        let (a, b) = (&w[0], &w[1]);
+        let dt = b.t - a.t;
+        for h in 0..a.len().min(b.len()) {
+            let adv = b.s[h] - a.s[h];
+            let scale = 1f64.max(a.s[h].abs()).max(b.s[h].abs());
+            let trapezoid = 0.5 * (a.speed[h] + b.speed[h]) * dt;
+            if adv >= -1e-9 * scale && (adv - trapezoid).abs() <= 0.5 * a.speed[h].max(b.speed[h]) * dt + 1e-9 * scale {
+                continue;
+            }
+            let n = 64;
+            let mut fine = 0.0;
+            let mut travel = 0.0;
+            let mut prev = a.clone();
+            for k in 1..=n {
+                let t = if k == n { b.t } else { a.t + dt * k as f64 / n as f64 };
+                let mut st = ChainState::default();
+                if model.partial_state_into(t, a.len() - 1, Some(&prev), &mut st).is_err() {
+                    return Err(TestCaseError::fail(format!(
+                        "no state at t = {t} inside the table\n{text}"
+                    )));
+                }
+                let piece = 0.5 * (prev.speed[h] + st.speed[h]) * (t - prev.t);
+                fine += piece;
+                travel += piece.abs();
+                prev = st;
+            }
+            prop_assert!(
+                (adv - fine).abs() <= 0.02 * travel + 1e-6 * scale,
+                "handle {h} jumps between t = {} and {}: advance {adv} m, its speeds allow {fine} m\n{text}",
+                a.t,
+                b.t
             );
         }
     }
@@ -551,6 +632,7 @@ fn pipeline(text: &str, engine: bool) -> Result<Outcome, TestCaseError> {
     let outcome = match run_analytic(&scene) {
         Ok(report) => {
             check_states(&scene, &report.states, text)?;
+            check_motion(&scene, &report.states, text)?;
             if let Some(c) = &report.contact {
                 check_states(&scene, std::slice::from_ref(&c.state), text)?;
                 prop_assert!(c.time.is_finite() && c.boards.0 < c.boards.1);
@@ -750,7 +832,7 @@ proptest! {
 
     /// A few small scenes through the engine model as well, over a short span.
     #[test]
-    fn small_scenes_also_run_in_the_engine(mut s in spec(), count in 0i64..6, span in 0.0f64..1.5) {
+    fn small_scenes_also_run_in_the_engine(mut s in spec(), count in 0i128..6, span in 0.0f64..1.5) {
         s.dragon = match s.dragon {
             Dragon::Standard { head, body, tail, width, hole, .. } =>
                 Dragon::Standard { head, body, tail, count, width, hole },
@@ -796,6 +878,70 @@ proptest! {
     }
 }
 
+/// A valid scene with a placeholder for each number (see [`DEFAULTS`]).
+const TEMPLATE: &str = "Scene(dragon: Standard(head_length: HEAD, body_length: BODY, body_count: 5, width: WIDTH, \
+                        hole_offset: HOLE), path: Spiral(pitch: PITCH, rotation: ROT), \
+                        head: (speed: SPEED, start: Turn(TURN)), time: (start: T0, end: T1, step: STEP), \
+                        study: Trajectory(report_times: [RT]), outputs: (xlsx: \"r\"), engine: (step_hz: HZ))";
+
+/// The placeholders of [`TEMPLATE`] and their valid values.
+const DEFAULTS: [(&str, &str); 13] = [
+    ("PITCH", "0.55"),
+    ("ROT", "0.0"),
+    ("SPEED", "1.0"),
+    ("TURN", "16.0"),
+    ("T0", "0.0"),
+    ("T1", "3.0"),
+    ("STEP", "1.0"),
+    ("HEAD", "3.41"),
+    ("BODY", "2.2"),
+    ("WIDTH", "0.3"),
+    ("HOLE", "0.275"),
+    ("HZ", "120.0"),
+    ("RT", "1.0"),
+];
+
+/// [`TEMPLATE`] with the given placeholders set, the rest at their defaults.
+fn filled(values: &[(&str, f64)]) -> String {
+    let mut text = TEMPLATE.to_string();
+    for (k, d) in DEFAULTS {
+        let v = values
+            .iter()
+            .find(|(f, _)| *f == k)
+            .map_or(d.to_string(), |(_, v)| ron(*v));
+        text = text.replace(k, &v);
+    }
+    text
+}
+
+/// Pairs of fields whose product (an area, a distance, an arc length)
+/// overflows double precision when both are huge: each is refused at a
+/// field or runs cleanly.
+#[test]
+fn overflowing_products_of_two_fields_are_handled() {
+    let pairs = [
+        ("WIDTH", "BODY"),
+        ("WIDTH", "HEAD"),
+        ("HEAD", "BODY"),
+        ("PITCH", "TURN"),
+        ("PITCH", "BODY"),
+        ("SPEED", "T1"),
+        ("SPEED", "T0"),
+        ("STEP", "T1"),
+    ];
+    let mut tried = 0;
+    for (f, g) in pairs {
+        for v in [1e155, 1e200, 1.3e154, 1e300] {
+            for w in [v, 1.0 / v] {
+                let text = filled(&[(f, v), (g, w)]);
+                pipeline(&text, false).unwrap_or_else(|e| panic!("{f} = {v}, {g} = {w}: {e}"));
+                tried += 1;
+            }
+        }
+    }
+    eprintln!("overflowing products: {tried} cases");
+}
+
 /// The hostile values one at a time, each in the field it is hostile to,
 /// on an otherwise valid scene: every one is refused or runs cleanly.
 #[test]
@@ -803,42 +949,18 @@ fn each_hostile_value_in_each_numeric_field_is_handled() {
     let fields = [
         "PITCH", "ROT", "SPEED", "TURN", "T0", "T1", "STEP", "HEAD", "BODY", "WIDTH", "HOLE", "HZ", "RT",
     ];
-    let template = "Scene(dragon: Standard(head_length: HEAD, body_length: BODY, body_count: 5, width: WIDTH, \
-                    hole_offset: HOLE), path: Spiral(pitch: PITCH, rotation: ROT), \
-                    head: (speed: SPEED, start: Turn(TURN)), time: (start: T0, end: T1, step: STEP), \
-                    study: Trajectory(report_times: [RT]), outputs: (xlsx: \"r\"), engine: (step_hz: HZ))";
-    let defaults = [
-        ("PITCH", "0.55"),
-        ("ROT", "0.0"),
-        ("SPEED", "1.0"),
-        ("TURN", "16.0"),
-        ("T0", "0.0"),
-        ("T1", "3.0"),
-        ("STEP", "1.0"),
-        ("HEAD", "3.41"),
-        ("BODY", "2.2"),
-        ("WIDTH", "0.3"),
-        ("HOLE", "0.275"),
-        ("HZ", "120.0"),
-        ("RT", "1.0"),
-    ];
     let mut tried = 0;
     let mut counts = [0usize; 3];
     for field in fields {
         for &v in HOSTILE.iter().chain(&[1e6, -1e6, 1e15]) {
-            let mut text = template.to_string();
-            let hostile = ron(v);
-            for (k, d) in defaults {
-                text = text.replace(k, if k == field { &hostile } else { d });
-            }
-            match pipeline(&text, false) {
+            match pipeline(&filled(&[(field, v)]), false) {
                 Ok(outcome) => counts[outcome as usize] += 1,
                 Err(e) => panic!("{field} = {v}: {e}"),
             }
             tried += 1;
         }
     }
-    assert_eq!(tried, fields.len() * 13);
+    assert_eq!(tried, fields.len() * (HOSTILE.len() + 3));
     eprintln!(
         "hostile values: {tried} cases: {} refused by validation, {} stopped by the model, {} ran",
         counts[0], counts[1], counts[2]
@@ -876,7 +998,7 @@ fn the_found_failures_are_refused_at_their_field() {
         (
             "Scene(path: Spiral(pitch: 1e300), head: (start: Turn(16.0)), time: (start: 0.0, end: 1.0),\n\
              study: Trajectory())",
-            "path",
+            "path.pitch",
         ),
     ];
     for (text, field) in cases {
@@ -912,5 +1034,5 @@ fn a_double_spiral_with_a_huge_circle_is_refused() {
     let Err(e) = parse_scene(text, FILE) else {
         panic!("accepted: {text}")
     };
-    assert!(e.to_string().contains("field `path.pitch`"), "{e}");
+    assert!(e.to_string().contains("field `path.circle_radius`"), "{e}");
 }
