@@ -181,7 +181,10 @@ fn set_errors_name_the_set_argument_not_a_scene_line() {
             "--set dragon.body_count=1e20: the field takes a whole number",
         ),
         ("dragon.body_count=2.5", "--set dragon.body_count=2.5"),
-        ("path.pitch=1e300", "--set path.pitch=1e300: field `path`"),
+        (
+            "path.pitch=1e300",
+            "--set path.pitch=1e300: field `path.pitch`: the pitch must lie in",
+        ),
     ] {
         fails(
             &["sweep", s(&scene), "--set", set, "--out", s(&out)],

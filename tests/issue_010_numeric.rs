@@ -152,12 +152,32 @@ fn subnormal_and_huge_values_are_refused_at_their_field_without_a_panic() {
 }
 
 #[test]
-fn a_sweep_to_a_body_count_of_1e20_is_refused_at_the_field() {
-    refused(
-        &["sweep", "--set", "dragon.body_count=1e20"],
-        &spiral_scene("Standard()", "0.55"),
-        "dragon.body_count",
-        &[],
+fn a_sweep_to_a_body_count_of_1e20_is_refused_at_its_set_argument() {
+    // The --set value is refused before it reaches the scene (an integer
+    // field takes at most 2^53), naming the argument, not a scene line.
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("s.ron");
+    std::fs::write(&file, spiral_scene("Standard()", "0.55")).unwrap();
+    let out = dir.path().join("out");
+    cargo_bin_cmd!("benchdragon")
+        .args([
+            "sweep",
+            "--set",
+            "dragon.body_count=1e20",
+            file.to_str().unwrap(),
+            "--out",
+        ])
+        .arg(&out)
+        .assert()
+        .failure()
+        .code(1)
+        .stderr(predicate::str::contains("panicked").not())
+        .stderr(predicate::str::contains(
+            "--set dragon.body_count=1e20: the field takes a whole number",
+        ));
+    assert!(
+        !out.exists() || std::fs::read_dir(&out).unwrap().next().is_none(),
+        "nothing written"
     );
 }
 
