@@ -24,7 +24,7 @@ use super::shift::{moving_forward, ShiftSymmetry};
 use super::{AnalyticModel, ModelError};
 use crate::chain::ChainState;
 use crate::dragon::{sat_gap, BoardPose};
-use crate::numeric::{brent, Tolerance};
+use crate::numeric::{try_brent, Tolerance};
 use crate::units::{Meter, Second};
 use rayon::prelude::*;
 
@@ -334,22 +334,12 @@ fn earliest_root(
             }
             continue;
         }
-        let mut err = None;
-        let root = brent(
-            |t| match pair_gap_at(model, t, a, b, warm, &mut scratch) {
-                Ok(g) => g,
-                Err(e) => {
-                    err = Some(e);
-                    f64::NAN
-                }
-            },
+        let root = try_brent(
+            |t| pair_gap_at(model, t, a, b, warm, &mut scratch),
             t_lo,
             t_hi,
             Tolerance::absolute(tol),
-        );
-        if let Some(e) = err {
-            return Err(e);
-        }
+        )?;
         if let Ok(t) = root {
             if best.is_none_or(|(bt, _)| t < bt) {
                 best = Some((t, (a, b)));

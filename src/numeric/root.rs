@@ -91,6 +91,20 @@ pub fn newton_bracketed(
     Err(RootError::NoConvergence { lo: a, hi: b })
 }
 
+/// [`brent`] of a fallible `f` (a model that may fail to place the dragon):
+/// the first error is returned as the outer `Err`, and `f` is not called
+/// again after it.
+pub fn try_brent<E>(
+    f: impl FnMut(f64) -> Result<f64, E>,
+    lo: f64,
+    hi: f64,
+    tol: Tolerance,
+) -> Result<Result<f64, RootError>, E> {
+    let mut failure = None;
+    let root = brent(super::minimize::first_error(f, &mut failure), lo, hi, tol);
+    failure.map_or(Ok(root), Err)
+}
+
 /// Brent's method (inverse quadratic interpolation, secant and bisection) on
 /// `[lo, hi]`, for functions without a cheap derivative.
 ///

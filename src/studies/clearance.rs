@@ -11,9 +11,9 @@
 //! and the result is a continuous function of the path's parameters
 //! (a pitch, an entry radius), so roots of it can be bracketed.
 
-use super::minimize::brent_min;
 use crate::analytic::{min_separation, AnalyticModel, ModelError};
 use crate::chain::ChainState;
+use crate::numeric::{try_brent_min, Tolerance};
 use crate::units::{Meter, Second};
 
 /// Settings of a clearance scan.
@@ -108,7 +108,6 @@ pub fn window_clearance(
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .expect("at least one sample");
     let mut scratch = ChainState::default();
-    let mut failure = None;
     let mut refined = 0;
     for i in 0..gaps.len() {
         let g = gaps[i].1;
@@ -121,22 +120,16 @@ pub fn window_clearance(
         let lo = gaps[i.saturating_sub(1)].0;
         let hi = gaps[(i + 1).min(gaps.len() - 1)].0;
         let warm = &states[i];
-        let m = brent_min(
-            |t| match model.partial_state_into(t, boards, Some(warm), &mut scratch) {
-                Ok(()) => gap_of(&scratch).0,
-                Err(e) => {
-                    failure = Some(e);
-                    f64::NAN
-                }
+        let m = try_brent_min(
+            |t| {
+                model
+                    .partial_state_into(t, boards, Some(warm), &mut scratch)
+                    .map(|()| gap_of(&scratch).0)
             },
             lo,
             hi,
-            opts.time_tol,
-            200,
-        );
-        if let Some(e) = failure.take() {
-            return Err(e);
-        }
+            Tolerance::absolute(opts.time_tol),
+        )?;
         if m.value < best.1 {
             model.partial_state_into(m.x, boards, Some(warm), &mut scratch)?;
             let (g, pair) = gap_of(&scratch);

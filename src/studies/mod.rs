@@ -9,13 +9,11 @@
 
 mod clearance;
 pub mod min_pitch;
-mod minimize;
 pub mod speed_limit;
 pub mod turnaround;
 
 pub use self::clearance::{window_clearance, ClearanceOptions, WindowClearance};
 pub use self::min_pitch::{coil_in_clearance, min_pitch, Clearance, MinPitchOptions, MinPitchResult};
-pub use self::minimize::{brent_max, brent_min, Extremum};
 pub use self::speed_limit::{max_head_speed, SpeedLimitOptions, SpeedLimitResult};
 pub use self::turnaround::{
     q4_trajectory, shortening_study, ShorteningOptions, ShorteningRow, ShorteningStudy, TurnaroundTrajectory,

@@ -22,12 +22,12 @@
 //! where a handle ahead crosses a joint between pieces; Brent's golden
 //! steps handle a kinked maximum.
 
-use super::minimize::brent_max;
 use super::turnaround::turnaround_model;
 use super::StudyError;
 use crate::analytic::{check_continuity, AnalyticModel, ContinuityOptions, ModelError};
 use crate::chain::ChainState;
 use crate::dragon::DragonSpec;
+use crate::numeric::{try_brent_max, Tolerance};
 use crate::path::CompositePath;
 use crate::units::{Meter, MeterPerSecond, Second};
 use rayon::prelude::*;
@@ -196,24 +196,20 @@ pub fn max_head_speed(
             let mut warm = ChainState::default();
             model.partial_state_into(times[k], i.max(1), None, &mut warm)?;
             let mut st = ChainState::default();
-            let mut failure = None;
-            let m = brent_max(
-                |t| match model.partial_state_into(t, i.max(1), Some(&warm), &mut st) {
-                    Ok(()) => st.speed[i],
-                    Err(e) => {
-                        failure = Some(e);
-                        f64::NAN
-                    }
+            let m = try_brent_max(
+                |t| {
+                    model
+                        .partial_state_into(t, i.max(1), Some(&warm), &mut st)
+                        .map(|()| st.speed[i])
                 },
                 lo,
                 hi,
-                opts.time_tol,
-                300,
-            );
-            match failure {
-                Some(e) => Err(e),
-                None => Ok((m.value, m.x, i)),
-            }
+                Tolerance {
+                    max_iter: 300,
+                    ..Tolerance::absolute(opts.time_tol)
+                },
+            )?;
+            Ok((m.value, m.x, i))
         })
         .collect::<Result<_, _>>()?;
     let best = refined

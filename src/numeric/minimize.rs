@@ -4,8 +4,14 @@
 //! 1973, ch. 5 (golden-section search accelerated by parabolic steps).
 //! Precondition: f is unimodal on the bracket (a kink at the extremum, as
 //! where a handle crosses a joint, is fine; the golden steps take over).
-//! Guarantee: the returned abscissa lies within `tol` (plus round-off) of a
-//! local minimiser in the bracket, or at an end of it.
+//! Guarantee: the returned abscissa lies within `tol.width(x)` of a local
+//! minimiser in the bracket, or at an end of it; at most `tol.max_iter`
+//! evaluations besides the two ends.
+//!
+//! The `try_` variants take a fallible `f` (a model that may fail to place
+//! the dragon): the first error stops further evaluations and is returned.
+
+use super::Tolerance;
 
 /// An extremum found: abscissa and value.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -17,9 +23,9 @@ pub struct Extremum {
 }
 
 /// Minimum of `f` on `[lo, hi]` to abscissa tolerance `tol` (Brent's
-/// method, at most `max_iter` evaluations). The ends are evaluated too, so a
-/// minimum at an end of the bracket is found.
-pub fn brent_min(mut f: impl FnMut(f64) -> f64, lo: f64, hi: f64, tol: f64, max_iter: usize) -> Extremum {
+/// method). The ends are evaluated too, so a minimum at an end of the
+/// bracket is found.
+pub fn brent_min(mut f: impl FnMut(f64) -> f64, lo: f64, hi: f64, tol: Tolerance) -> Extremum {
     const CGOLD: f64 = 0.381_966_011_250_105_1;
     let (mut a, mut b) = (lo.min(hi), lo.max(hi));
     let (f_lo, f_hi) = (f(a), f(b));
@@ -28,9 +34,9 @@ pub fn brent_min(mut f: impl FnMut(f64) -> f64, lo: f64, hi: f64, tol: f64, max_
     let mut fx = f(x);
     let (mut fw, mut fv) = (fx, fx);
     let (mut d, mut e) = (0.0f64, 0.0f64);
-    for _ in 0..max_iter {
+    for _ in 0..tol.max_iter {
         let xm = 0.5 * (a + b);
-        let tol1 = tol + 1e-15 * x.abs();
+        let tol1 = tol.width(x);
         let tol2 = 2.0 * tol1;
         if (x - xm).abs() <= tol2 - 0.5 * (b - a) {
             break;
@@ -95,11 +101,47 @@ pub fn brent_min(mut f: impl FnMut(f64) -> f64, lo: f64, hi: f64, tol: f64, max_
 }
 
 /// Maximum of `f` on `[lo, hi]`: [`brent_min`] of −f.
-pub fn brent_max(mut f: impl FnMut(f64) -> f64, lo: f64, hi: f64, tol: f64, max_iter: usize) -> Extremum {
-    let m = brent_min(|x| -f(x), lo, hi, tol, max_iter);
+pub fn brent_max(mut f: impl FnMut(f64) -> f64, lo: f64, hi: f64, tol: Tolerance) -> Extremum {
+    let m = brent_min(|x| -f(x), lo, hi, tol);
     Extremum {
         x: m.x,
         value: -m.value,
+    }
+}
+
+/// [`brent_min`] of a fallible `f`: the first error is returned (and `f` is
+/// not called again after it).
+pub fn try_brent_min<E>(f: impl FnMut(f64) -> Result<f64, E>, lo: f64, hi: f64, tol: Tolerance) -> Result<Extremum, E> {
+    let mut failure = None;
+    let m = brent_min(first_error(f, &mut failure), lo, hi, tol);
+    failure.map_or(Ok(m), Err)
+}
+
+/// [`brent_max`] of a fallible `f`: the first error is returned.
+pub fn try_brent_max<E>(f: impl FnMut(f64) -> Result<f64, E>, lo: f64, hi: f64, tol: Tolerance) -> Result<Extremum, E> {
+    let mut failure = None;
+    let m = brent_max(first_error(f, &mut failure), lo, hi, tol);
+    failure.map_or(Ok(m), Err)
+}
+
+/// `f` made infallible for a method that only compares values: the first
+/// error is kept in `failure` and every value from then on is NaN, without
+/// calling `f` again. The caller returns `failure` when it is set.
+pub(crate) fn first_error<'a, E>(
+    mut f: impl FnMut(f64) -> Result<f64, E> + 'a,
+    failure: &'a mut Option<E>,
+) -> impl FnMut(f64) -> f64 + 'a {
+    move |x| {
+        if failure.is_some() {
+            return f64::NAN;
+        }
+        match f(x) {
+            Ok(v) => v,
+            Err(e) => {
+                *failure = Some(e);
+                f64::NAN
+            }
+        }
     }
 }
 
@@ -109,21 +151,47 @@ mod tests {
 
     #[test]
     fn brent_finds_a_smooth_minimum_and_a_kinked_maximum() {
-        let m = brent_min(|x| (x - 0.3).powi(2) + 1.0, 0.0, 1.0, 1e-10, 200);
+        let m = brent_min(|x| (x - 0.3).powi(2) + 1.0, 0.0, 1.0, Tolerance::absolute(1e-10));
         assert!((m.x - 0.3).abs() < 1e-8 && (m.value - 1.0).abs() < 1e-15);
         let k = brent_max(
             |x| 2.0 - (x - 0.71).abs() * if x < 0.71 { 3.0 } else { 0.5 },
             0.0,
             1.0,
-            1e-12,
-            300,
+            Tolerance {
+                max_iter: 300,
+                ..Tolerance::absolute(1e-12)
+            },
         );
         assert!((k.x - 0.71).abs() < 1e-10, "{k:?}");
     }
 
     #[test]
+    fn the_first_error_of_a_fallible_function_is_returned_and_stops_it() {
+        let mut calls = 0;
+        let r = try_brent_min(
+            |x| {
+                calls += 1;
+                if x > 0.5 {
+                    Err(calls)
+                } else {
+                    Ok(x * x)
+                }
+            },
+            0.0,
+            1.0,
+            Tolerance::absolute(1e-10),
+        );
+        // The ends are evaluated first: f(1) fails at the second call.
+        assert_eq!(r, Err(2));
+        assert_eq!(calls, 2, "no call after the error");
+        let ok: Result<Extremum, ()> =
+            try_brent_max(|x| Ok(1.0 - (x - 0.25).powi(2)), 0.0, 1.0, Tolerance::absolute(1e-10));
+        assert!((ok.unwrap().x - 0.25).abs() < 1e-8);
+    }
+
+    #[test]
     fn a_minimum_at_the_end_of_the_bracket_is_found() {
-        let m = brent_min(|x| x, 0.0, 1.0, 1e-10, 200);
+        let m = brent_min(|x| x, 0.0, 1.0, Tolerance::absolute(1e-10));
         assert_eq!(m.x, 0.0);
     }
 }
