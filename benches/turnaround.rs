@@ -4,10 +4,10 @@
 //! 0.2 s).
 
 use benchdragon::dragon::DragonSpec;
+use benchdragon::path::{SCurve, TurnaroundSpec};
 use benchdragon::studies::{
     max_head_speed, min_pitch, q4_trajectory, shortening_study, MinPitchOptions, ShorteningOptions, SpeedLimitOptions,
 };
-use benchdragon::turnaround::{SCurve, TurnaroundSpec};
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use std::time::Duration;

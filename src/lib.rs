@@ -33,5 +33,4 @@ pub mod run;
 pub mod scene;
 pub mod studies;
 pub mod sweep;
-pub mod turnaround;
 pub mod units;

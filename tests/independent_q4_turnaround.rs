@@ -11,8 +11,8 @@
 mod reference;
 
 use benchdragon::dragon::DragonSpec;
+use benchdragon::path::{SCurve as CrateSCurve, TurnaroundSpec};
 use benchdragon::studies::q4_trajectory;
-use benchdragon::turnaround::{SCurve as CrateSCurve, TurnaroundSpec};
 use reference::chain::Motion;
 use reference::path::{RefPath, Turnaround};
 use reference::scurve::SCurve;

@@ -16,8 +16,8 @@
 mod reference;
 
 use benchdragon::dragon::DragonSpec;
+use benchdragon::path::{SCurve as CrateSCurve, TurnaroundSpec};
 use benchdragon::studies::{max_head_speed, SpeedLimitOptions, SpeedLimitResult};
-use benchdragon::turnaround::{SCurve as CrateSCurve, TurnaroundSpec};
 use reference::chain::{projection_speeds, Motion};
 use reference::path::{RefPath, Turnaround};
 use reference::scurve::SCurve;

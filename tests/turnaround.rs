@@ -8,12 +8,12 @@
 use benchdragon::chain::ChainState;
 use benchdragon::dragon::DragonSpec;
 use benchdragon::path::{CompositeError, CompositePath, Line, Path, PathPiece, Spiral};
+use benchdragon::path::{SCurve, TurnaroundSpec};
 use benchdragon::studies::turnaround::turnaround_model;
 use benchdragon::studies::{
     coil_in_clearance, max_head_speed, min_pitch, q4_trajectory, shortening_study, MinPitchOptions, ShorteningOptions,
     SpeedLimitOptions,
 };
-use benchdragon::turnaround::{SCurve, TurnaroundSpec};
 use nalgebra::{Point2, Vector2};
 
 fn cross(a: Vector2<f64>, b: Vector2<f64>) -> f64 {

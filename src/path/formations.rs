@@ -33,7 +33,7 @@
 //! curvature bound on every piece.
 
 use super::{Arc, CompositeError, CompositePath, JointTolerance, Line, Path, PathPiece, PathSample};
-use crate::turnaround::{SCurve, TurnaroundError, TurnaroundSpec};
+use super::{SCurve, TurnaroundError, TurnaroundSpec};
 use crate::units::{Meter, PerMeter, Radian};
 use nalgebra::{Point2, Vector2};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};

@@ -11,6 +11,7 @@
 
 mod composite;
 mod formations;
+mod scurve;
 mod segment;
 mod spiral;
 
@@ -18,6 +19,7 @@ pub use self::composite::{CompositeError, CompositePath, JointTolerance, PathPie
 pub use self::formations::{
     circle, double_spiral, figure_eight, serpentine, spline, start_for, Bend, FormationError, SplineOptions,
 };
+pub use self::scurve::{SCurve, TurnaroundError, TurnaroundSpec, MAX_RADIUS_RATIO};
 pub use self::segment::{Arc, Line};
 pub use self::spiral::{Spiral, SpiralDirection};
 

@@ -20,7 +20,7 @@ pub use self::turnaround::{
 };
 
 use crate::analytic::{Discontinuity, ModelError};
-use crate::turnaround::TurnaroundError;
+use crate::path::TurnaroundError;
 
 /// Why a study could not be completed.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]

@@ -8,7 +8,7 @@
 //!
 //! Shortening: with the exit the central reflection of the entry, the sum
 //! of the radii and the turning angle depend only on the entry point, so the
-//! length does not depend on the ratio k (see [`crate::turnaround`]). The
+//! length does not depend on the ratio k (see [`crate::path::SCurve`]). The
 //! study tabulates the length over k and over entry points on the coil-in
 //! spiral inside the circle, and checks each candidate for collisions over
 //! the whole passage by the smallest board gap ([`super::window_clearance`]).
@@ -20,7 +20,7 @@ use crate::chain::ChainError;
 use crate::chain::ChainState;
 use crate::dragon::DragonSpec;
 use crate::path::{CompositePath, Path};
-use crate::turnaround::{SCurve, TurnaroundSpec};
+use crate::path::{SCurve, TurnaroundSpec};
 use crate::units::{Meter, MeterPerSecond, Second};
 use rayon::prelude::*;
 

@@ -19,7 +19,7 @@
 //! (the tangent returns to T), so the S-curve length (R₁+R₂)·Δφ does not
 //! depend on k either, for any fixed entry point.
 
-use crate::path::{Arc, CompositeError, CompositePath, JointTolerance, Path, PathPiece, Spiral};
+use super::{Arc, CompositeError, CompositePath, JointTolerance, Path, PathPiece, Spiral};
 use crate::units::{Meter, Radian};
 use nalgebra::{Point2, Vector2};
 
