@@ -289,7 +289,7 @@ fn path_points(path: &dyn Path, models: &[AnimationModel<'_>]) -> Vec<(f64, f64)
     let s = models
         .iter()
         .flat_map(|m| m.frames.iter().flat_map(|f| f.s.iter().copied()));
-    super::plot_dragon::path_around(path, s, MAX_PATH_POINTS - 1)
+    super::plot::path_around(path, s, MAX_PATH_POINTS - 1)
 }
 
 fn html_escape(s: &str) -> String {

@@ -9,15 +9,6 @@ mod dir;
 mod file;
 mod files;
 mod plot;
-mod plot_clearance;
-mod plot_dragon;
-mod plot_heatmap;
-mod plot_lines;
-mod plot_ratio;
-mod plot_report;
-mod plot_shortening;
-mod plot_sweep;
-mod study_plot;
 mod summary;
 mod table;
 mod xlsx;
@@ -33,16 +24,11 @@ pub use self::dir::{
 };
 pub use self::file::{file_target, write_file_atomic};
 pub use self::files::{scene_files, FileOptions, FilesError};
-pub use self::plot::{ImageFormat, PlotError, DEFAULT_PICTURE_SIZE};
-pub use self::plot_clearance::clearance_plot;
-pub use self::plot_dragon::{dragon_picture, DragonPicture, Mark, HIGHLIGHT_FILL};
-pub use self::plot_heatmap::{speed_heatmap, LEVELS};
-pub use self::plot_lines::{error_plot, trajectory_plot};
-pub use self::plot_ratio::speed_ratio_plot;
-pub use self::plot_report::{picture_handles, report_pictures};
-pub use self::plot_shortening::shortening_plot;
-pub use self::plot_sweep::{sweep_plot, SweepSeries};
-pub use self::study_plot::{study_pictures, SCurveMarks, ShorteningPoint, StudyDragon, StudyPlot};
+pub use self::plot::{
+    clearance_plot, dragon_picture, error_plot, picture_handles, report_pictures, shortening_plot, speed_heatmap,
+    speed_ratio_plot, study_pictures, sweep_plot, trajectory_plot, DragonPicture, ImageFormat, Mark, PlotError,
+    SCurveMarks, ShorteningPoint, StudyDragon, StudyPlot, SweepSeries, DEFAULT_PICTURE_SIZE, HIGHLIGHT_FILL, LEVELS,
+};
 pub use self::summary::{human_summary, summary_json};
 pub use self::table::{ContactReport, Report, ReportRow};
 pub use self::xlsx::{contact_workbook, trajectory_workbook};

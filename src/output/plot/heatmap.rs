@@ -6,8 +6,8 @@
 //! merged into one rectangle: a smooth speed field becomes a few thousand
 //! rectangles, not one per sample and handle, which keeps an SVG small.
 
-use super::plot::{draw_err, render, short_number, Figure, ImageFormat, PlotError};
-use super::Report;
+use super::figure::{draw_err, render, short_number, Figure, ImageFormat, PlotError};
+use crate::output::Report;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -177,7 +177,7 @@ impl Figure for SpeedMap<'_> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::plot::test_support::{count_tag, png_size, straight_report};
+    use super::super::figure::test_support::{count_tag, png_size, straight_report};
     use super::*;
 
     #[test]

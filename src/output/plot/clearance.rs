@@ -2,7 +2,7 @@
 //! boards over the whole coil-in against the pitch, the scan's points, the
 //! root (the minimum pitch) marked and the feasible side shaded.
 
-use super::plot::{draw_err, render, short_number, Figure, ImageFormat, PlotError};
+use super::figure::{draw_err, render, short_number, Figure, ImageFormat, PlotError};
 use crate::units::Meter;
 use plotters::coord::Shift;
 use plotters::prelude::*;

@@ -3,7 +3,7 @@
 //! optional pair of boards (say, the first two to touch) in red. Both axes
 //! have the same scale, so the picture is the dragon's true shape.
 
-use super::plot::{draw_err, equal_aspect, render, short_number, Figure, ImageFormat, PlotError};
+use super::figure::{draw_err, equal_aspect, render, short_number, Figure, ImageFormat, PlotError};
 use crate::chain::ChainState;
 use crate::dragon::DragonSpec;
 use crate::path::Path;
@@ -399,7 +399,7 @@ fn format_time(t: f64) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::super::plot::test_support::{count_tag, png_size, polygons, small_dragon, straight_state};
+    use super::super::figure::test_support::{count_tag, png_size, polygons, small_dragon, straight_state};
     use super::*;
 
     fn straight(n: usize) -> (DragonSpec, ChainState) {

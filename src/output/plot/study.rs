@@ -8,11 +8,11 @@
 //! - question 5 (`MaxHeadSpeed`): every handle's speed over the passage at
 //!   the answer's head speed, and the dragon at the peak instant.
 
-use super::plot::{ImageFormat, PlotError, DEFAULT_PICTURE_SIZE};
-use super::plot_clearance::clearance_plot;
-use super::plot_dragon::{dragon_picture, DragonPicture, Mark};
-use super::plot_ratio::speed_ratio_plot;
-use super::plot_shortening::shortening_plot;
+use super::clearance::clearance_plot;
+use super::dragon::{dragon_picture, DragonPicture, Mark};
+use super::figure::{ImageFormat, PlotError, DEFAULT_PICTURE_SIZE};
+use super::ratio::speed_ratio_plot;
+use super::shortening::shortening_plot;
 use crate::chain::ChainState;
 use crate::dragon::DragonSpec;
 use crate::path::Path;

@@ -1,13 +1,13 @@
 //! The standard pictures of a run: what `run` writes next to its tables
 //! when asked for pictures, named so they sort together.
 
-use super::plot::{ImageFormat, PlotError, DEFAULT_PICTURE_SIZE};
-use super::plot_dragon::{dragon_picture, DragonPicture};
-use super::plot_heatmap::speed_heatmap;
-use super::plot_lines::trajectory_plot;
-use super::study_plot::study_pictures;
-use super::Report;
+use super::dragon::{dragon_picture, DragonPicture};
+use super::figure::{ImageFormat, PlotError, DEFAULT_PICTURE_SIZE};
+use super::heatmap::speed_heatmap;
+use super::lines::trajectory_plot;
+use super::study::study_pictures;
 use crate::chain::ChainState;
+use crate::output::Report;
 use crate::path::Path;
 
 /// Size (px) of the speed heat map: wider than tall, time runs across.
@@ -115,9 +115,9 @@ fn sample_pictures(
 
 #[cfg(test)]
 mod tests {
-    use super::super::plot::test_support::{png_size, polygons, straight_report};
-    use super::super::ContactReport;
+    use super::super::figure::test_support::{png_size, polygons, straight_report};
     use super::*;
+    use crate::output::ContactReport;
 
     #[test]
     fn a_trajectory_report_gets_four_pictures() {

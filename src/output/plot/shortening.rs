@@ -2,8 +2,8 @@
 //! its entry radius, one line per radius ratio, candidates the dragon can
 //! follow without a collision filled, the others crossed.
 
-use super::plot::{draw_err, render, short_number, Figure, ImageFormat, PlotError};
-use super::study_plot::ShorteningPoint;
+use super::figure::{draw_err, render, short_number, Figure, ImageFormat, PlotError};
+use super::study::ShorteningPoint;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 

@@ -3,7 +3,7 @@
 //! curve sampled finely around the peak, so the peak touches the limit), the
 //! limit drawn across.
 
-use super::plot::{draw_err, render, short_number, Figure, ImageFormat, PlotError};
+use super::figure::{draw_err, render, short_number, Figure, ImageFormat, PlotError};
 use crate::units::{MeterPerSecond, Second};
 use plotters::coord::Shift;
 use plotters::prelude::*;

@@ -1,7 +1,7 @@
 //! The sweep figure: each of a sweep's figures against the swept value, one
 //! panel per figure (first contact time, smallest separation, peak speed).
 
-use super::plot::{draw_err, render, short_number, Figure, ImageFormat, PlotError};
+use super::figure::{draw_err, render, short_number, Figure, ImageFormat, PlotError};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 

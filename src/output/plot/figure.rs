@@ -1,12 +1,9 @@
-//! Pictures of a run, as SVG or PNG bytes: what every figure shares — the
-//! output format, the errors, the embedded font and the one place a figure
-//! meets a plotters backend.
+//! What every figure shares: the output format, the errors, the embedded
+//! font and the one place a figure meets a plotters backend.
 //!
-//! The figures themselves live next door: the dragon at one instant
-//! (`plot_dragon`), x–y trajectories and error curves (`plot_lines`) and the
-//! speed heat map (`plot_heatmap`). Text is laid out with the DejaVu Sans
-//! font compiled into the crate (`assets/DejaVuSans.ttf`), so no system
-//! font is needed.
+//! The figures themselves live next door (see the module list in
+//! `plot/mod.rs`). Text is laid out with the DejaVu Sans font compiled into
+//! the crate (`assets/DejaVuSans.ttf`), so no system font is needed.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -19,7 +16,7 @@ pub const DEFAULT_PICTURE_SIZE: (u32, u32) = (1000, 1000);
 
 /// The font of every picture (DejaVu Sans 2.37, Bitstream Vera licence; see
 /// `assets/README.md`).
-static FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
+static FONT: &[u8] = include_bytes!("../../../assets/DejaVuSans.ttf");
 
 /// The format of a picture (`svg` or `png` on the command line).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, clap::ValueEnum, serde::Serialize, serde::Deserialize)]

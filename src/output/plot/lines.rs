@@ -1,8 +1,8 @@
 //! Line figures: the x–y trajectories of chosen handles over a report's
 //! samples, and the engine-against-analytic error curves on a log axis.
 
-use super::plot::{draw_err, equal_aspect, render, short_number, Figure, ImageFormat, PlotError};
-use super::Report;
+use super::figure::{draw_err, equal_aspect, render, short_number, Figure, ImageFormat, PlotError};
+use crate::output::Report;
 use crate::units::Second;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -210,7 +210,7 @@ impl Figure for ErrorCurves<'_> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::plot::test_support::{count_tag, png_size, straight_report};
+    use super::super::figure::test_support::{count_tag, png_size, straight_report};
     use super::*;
 
     #[test]
