@@ -1,13 +1,17 @@
 //! RON scene files: what a user writes (`config`), where a field stands in
-//! the file (`locate`), and the checked, runnable [`Scene`] (`validate`).
+//! the file (`locate`), and the checked, runnable [`Scene`] (`checked`), read by `load` and checked by
+//! `validate`.
 
+mod checked;
 mod config;
 mod limits;
+mod load;
 mod locate;
 mod overrides;
 mod source;
 mod validate;
 
+pub use self::checked::{Scene, SceneError, Study};
 pub use self::config::{
     DragonConfig, EngineConfig, EnginePreset, HeadConfig, HeadStart, Labels, OutputConfig, PathConfig, SceneConfig,
     StudyConfig, TimeConfig,
@@ -16,7 +20,8 @@ pub use self::limits::{
     engine_steps, MAX_ENGINE_BOARD_STEPS, MAX_ENGINE_STEPS, MAX_PATH_SCALE, MAX_RK4_STEPS, MAX_SCENE_BYTES,
     MAX_SCURVE_SIZE, MAX_SWEEP_POINTS, MAX_XLSX_DECIMALS, MIN_ENTRY_RADIUS, XLSX_MAX_COLUMNS,
 };
+pub use self::load::{load_scene, parse_config, parse_scene};
 pub use self::locate::locate_field;
 pub use self::overrides::{apply_overrides, parse_set, Override, MAX_SWEEP_VALUES};
 pub use self::source::read_scene_file;
-pub use self::validate::{check_scene, load_scene, parse_config, parse_scene, Scene, SceneError, Study};
+pub use self::validate::{check_scene, MAX_BOARDS, MAX_SIZE, MAX_TABLE_CELLS, MIN_SIZE};

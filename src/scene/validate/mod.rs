@@ -1,0 +1,354 @@
+//! From a parsed [`SceneConfig`] to a checked, runnable [`Scene`]: the
+//! checker's core and the top-level fields here, one file per larger
+//! section (`dragon`, `path` with the head's start, `engine`).
+//!
+//! Every rejection names the file, the line and the field.
+
+mod dragon;
+mod engine;
+mod path;
+
+use super::checked::{invalid, turn_field, Scene, SceneError, Study};
+use crate::motion::HeadIntegrator;
+use crate::path::{self as formations, Path};
+use crate::path::{SCurve, TurnaroundError, TurnaroundSpec, MAX_RADIUS_RATIO};
+use crate::scene::config::{HeadStart, PathConfig, SceneConfig, StudyConfig};
+use crate::scene::limits::{self, Problem};
+use crate::studies::{MinPitchOptions, ShorteningOptions, SpeedLimitOptions};
+use std::fmt;
+use std::path::Path as FsPath;
+
+/// Largest number of samples × handles a scene may ask for (each cell
+/// holds about 50 bytes of state and 50 bytes of CSV).
+pub const MAX_TABLE_CELLS: usize = 10_000_000;
+/// Largest number of boards.
+pub const MAX_BOARDS: usize = 100_000;
+
+/// Smallest size (m) a scene may give a board, a pitch or a radius: the
+/// accuracy to which the analytic model places handles. Below it (down to
+/// subnormal numbers such as 5e-324, whose reciprocals overflow) the models
+/// would divide by sizes they cannot resolve.
+pub const MIN_SIZE: f64 = 1e-9;
+
+/// Largest size (m) a scene may give a board, a pitch or a radius (a
+/// million kilometres). Products of a few such sizes (a board's area, a
+/// squared distance) stay far inside double precision's range; without a
+/// bound, boards 1e155 m wide overflowed the overlap test to infinity and
+/// were accepted.
+pub const MAX_SIZE: f64 = 1e9;
+
+/// Checks a configuration read from `source` (the text, for line numbers).
+pub fn check_scene(config: SceneConfig, source: &str, file: &str) -> Result<Scene, SceneError> {
+    Checker { file, source }.scene(config)
+}
+
+struct Checker<'a> {
+    file: &'a str,
+    source: &'a str,
+}
+
+impl Checker<'_> {
+    fn err(&self, field: &str, message: impl fmt::Display) -> SceneError {
+        invalid(self.file, self.source, field, message)
+    }
+
+    /// A broken [`limits`] check as an error at its field.
+    fn limit(&self, check: Result<(), Problem>) -> Result<(), SceneError> {
+        check.map_err(|(field, message)| self.err(field, message))
+    }
+
+    /// `value` must be finite and satisfy `ok`, else `what` is the complaint.
+    fn num(&self, field: &str, value: f64, ok: bool, what: &str) -> Result<f64, SceneError> {
+        if !value.is_finite() {
+            return Err(self.err(field, format!("must be a finite number, got {value}")));
+        }
+        if !ok {
+            return Err(self.err(field, format!("{what}, got {value}")));
+        }
+        Ok(value)
+    }
+
+    fn scene(&self, c: SceneConfig) -> Result<Scene, SceneError> {
+        let dragon = self.dragon(&c.dragon)?;
+        let scurve = self.scurve(&c.path)?;
+        let path: Box<dyn Path> = match &scurve {
+            Some(sc) => Box::new(sc.path().map_err(|e| self.turnaround_err(&e))?),
+            None => self.path(&c.path)?,
+        };
+        let speed = self.num("head.speed", c.head.speed, c.head.speed > 0.0, "must be > 0 m/s")?;
+        let head_q0 = self.head_start(&c.path, path.as_ref(), &dragon, c.head.start)?;
+        let t = &c.time;
+        let start = self.num("time.start", t.start, true, "")?;
+        let end = self.num("time.end", t.end, t.end >= t.start, "must not be before time.start")?;
+        let step = self.num("time.step", t.step, t.step > 0.0, "must be > 0 s")?;
+        let count = ((end - start) / step + 1e-9).floor() + 1.0;
+        if count * dragon.handle_count() as f64 > MAX_TABLE_CELLS as f64 {
+            return Err(self.err(
+                "time.step",
+                format!(
+                    "{count} samples × {} handles exceeds the limit of {MAX_TABLE_CELLS} table cells",
+                    dragon.handle_count()
+                ),
+            ));
+        }
+        let mut times: Vec<f64> = (0..count as usize).map(|k| start + k as f64 * step).collect();
+        if times.last().is_some_and(|&l| end - l > 1e-9 * step) {
+            times.push(end);
+        }
+        if let HeadIntegrator::Rk4 { step: h } = c.head.integrator {
+            self.num("head.integrator", h, h > 0.0, "the RK4 step must be > 0 s")?;
+            self.limit(limits::rk4_steps(h, start, end))?;
+        }
+        self.limit(limits::precision(path.as_ref(), &dragon, head_q0, speed, start, end))?;
+        let handles = |given: &Option<Vec<usize>>, field: &str| -> Result<Vec<usize>, SceneError> {
+            let n = dragon.handle_count();
+            let list = given.clone().unwrap_or_else(|| {
+                let mut v: Vec<usize> = [0, 1, 51, 101, 151, 201].into_iter().filter(|&h| h < n - 1).collect();
+                v.push(n - 1);
+                v
+            });
+            if let Some(&bad) = list.iter().find(|&&h| h >= n) {
+                return Err(self.err(
+                    field,
+                    format!("handle {bad} does not exist: the dragon has handles 0..={}", n - 1),
+                ));
+            }
+            Ok(list)
+        };
+        let study = match &c.study {
+            StudyConfig::Trajectory {
+                report_times,
+                report_handles,
+                allow_overlap,
+            } => Study::Trajectory {
+                report_times: self.report_times(report_times, start, end)?,
+                report_handles: handles(report_handles, "study.report_handles")?,
+                allow_overlap: *allow_overlap,
+            },
+            StudyConfig::FirstContact { report_handles } => Study::FirstContact {
+                report_handles: handles(report_handles, "study.report_handles")?,
+            },
+            StudyConfig::MinPitch {
+                circle_radius,
+                scan,
+                scan_step,
+                tolerance,
+            } => {
+                let PathConfig::Spiral { .. } = c.path else {
+                    return Err(self.err("study", "MinPitch searches the pitch of a Spiral path"));
+                };
+                let r = self.size("study.circle_radius", *circle_radius, false, "the circle radius")?;
+                self.size("study.scan", scan.0, false, "the scan's start")?;
+                self.size("study.scan", scan.1, false, "the scan's end")?;
+                let lo = self.num("study.scan", scan.0, scan.0 > 0.0, "the scan must start above 0 m")?;
+                let hi = self.num("study.scan", scan.1, scan.1 > lo, "the scan must end above its start")?;
+                let step = self.num("study.scan_step", *scan_step, *scan_step > 0.0, "must be > 0 m")?;
+                if (hi - lo) / step > 10_000.0 {
+                    return Err(self.err("study.scan_step", "more than 10,000 scan points; take a larger step"));
+                }
+                let tol = self.num("study.tolerance", *tolerance, *tolerance > 0.0, "must be > 0 m")?;
+                let start_theta = match c.head.start {
+                    HeadStart::Turn(n) => 2.0 * std::f64::consts::PI * n,
+                    HeadStart::Theta(th) => th,
+                    _ => return Err(self.err("head.start", "MinPitch needs the start as Turn(n) or Theta(θ)")),
+                };
+                Study::MinPitch {
+                    options: MinPitchOptions {
+                        circle_radius: r,
+                        start_theta,
+                        scan: (lo, hi),
+                        scan_step: step,
+                        pitch_tol: tol,
+                        ..MinPitchOptions::default()
+                    },
+                }
+            }
+            StudyConfig::Turnaround {
+                report_times,
+                report_handles,
+                ratios,
+                entry_radii,
+                allow_overlap,
+            } => {
+                let Some(sc) = &scurve else {
+                    return Err(self.err("study", "the Turnaround study needs a Turnaround path"));
+                };
+                let report_times = self.report_times(report_times, start, end)?;
+                for &k in ratios {
+                    self.ratio("study.ratios", k)?;
+                }
+                for &r in entry_radii {
+                    self.size("study.entry_radii", r, false, "an entry radius")?;
+                }
+                let shortening = (!ratios.is_empty()).then(|| ShorteningOptions {
+                    pitch: sc.spec.pitch,
+                    circle_radius: sc.spec.circle_radius,
+                    ratios: ratios.clone(),
+                    entry_radii: if entry_radii.is_empty() {
+                        vec![sc.spec.circle_radius]
+                    } else {
+                        entry_radii.clone()
+                    },
+                    ..ShorteningOptions::default()
+                });
+                Study::Turnaround {
+                    report_times,
+                    report_handles: handles(report_handles, "study.report_handles")?,
+                    shortening,
+                    allow_overlap: *allow_overlap,
+                }
+            }
+            StudyConfig::MaxHeadSpeed { speed_limit } => {
+                if scurve.is_none() {
+                    return Err(self.err("study", "the MaxHeadSpeed study needs a Turnaround path"));
+                }
+                let limit = self.num("study.speed_limit", *speed_limit, *speed_limit > 0.0, "must be > 0 m/s")?;
+                Study::MaxHeadSpeed {
+                    options: SpeedLimitOptions {
+                        speed_limit: limit,
+                        ..SpeedLimitOptions::default()
+                    },
+                }
+            }
+        };
+        if let Some(x) = &c.outputs.xlsx {
+            if x.is_empty() || x.contains(['/', '\\']) || x.starts_with('.') {
+                return Err(self.err(
+                    "outputs.xlsx",
+                    format!("must be a plain file stem such as \"result1\", got {x:?}"),
+                ));
+            }
+            self.limit(limits::xlsx_columns(times.len()))?;
+        }
+        if let Some(d) = c.outputs.xlsx_decimals {
+            if d > limits::MAX_XLSX_DECIMALS {
+                return Err(self.err(
+                    "outputs.xlsx_decimals",
+                    format!(
+                        "{d} decimals is more than a double holds for metres (at most {}); \
+                         use None for full precision",
+                        limits::MAX_XLSX_DECIMALS
+                    ),
+                ));
+            }
+        }
+        let stem = FsPath::new(self.file)
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "scene".into());
+        Ok(Scene {
+            file: self.file.to_string(),
+            name: c.name.clone().unwrap_or_else(|| stem.clone()),
+            stem,
+            source: self.source.to_string(),
+            dragon,
+            path,
+            head_q0,
+            head_speed: speed,
+            integrator: c.head.integrator,
+            times,
+            t_end: end,
+            study,
+            outputs: c.outputs.clone(),
+            engine: self.engine(&c.engine)?,
+            scurve,
+            turn_field: turn_field(&c.path),
+        })
+    }
+
+    /// The S-curve of a `Turnaround` path (checked), or `None`.
+    fn scurve(&self, p: &PathConfig) -> Result<Option<SCurve>, SceneError> {
+        let PathConfig::Turnaround {
+            pitch,
+            circle_radius,
+            ratio,
+            entry_radius,
+        } = p
+        else {
+            return Ok(None);
+        };
+        self.size("path.pitch", *pitch, false, "the pitch")?;
+        self.size("path.circle_radius", *circle_radius, false, "the circle radius")?;
+        self.ratio("path.ratio", *ratio)?;
+        if let Some(r) = entry_radius {
+            self.size("path.entry_radius", *r, false, "the entry radius")?;
+        }
+        self.limit(limits::scurve(*pitch, *circle_radius, *entry_radius))?;
+        let spec = TurnaroundSpec {
+            pitch: *pitch,
+            circle_radius: *circle_radius,
+            ratio: *ratio,
+            entry_radius: *entry_radius,
+        };
+        SCurve::design(spec).map(Some).map_err(|e| self.turnaround_err(&e))
+    }
+
+    /// A formation that cannot be built, blamed on the field to change.
+    fn formation_err(&self, e: &formations::FormationError) -> SceneError {
+        let field = e.field().map_or("path".to_string(), |f| format!("path.{f}"));
+        self.err(&field, e)
+    }
+
+    /// A turnaround that cannot be built, blamed on the field to change.
+    fn turnaround_err(&self, e: &TurnaroundError) -> SceneError {
+        let field = e.field().map_or("path".to_string(), |f| format!("path.{f}"));
+        self.err(&field, e)
+    }
+
+    /// Every report time lies in the time span; returned sorted, each
+    /// once (times within 1e-9 s of each other are one). Times between
+    /// samples are kept: the models place the chain at any time.
+    fn report_times(&self, times: &[f64], start: f64, end: f64) -> Result<Vec<f64>, SceneError> {
+        for &rt in times {
+            self.num(
+                "study.report_times",
+                rt,
+                rt >= start && rt <= end,
+                &format!("report times must lie in time.start..=time.end = {start}..={end}"),
+            )?;
+        }
+        let mut sorted = times.to_vec();
+        sorted.sort_by(f64::total_cmp);
+        sorted.dedup_by(|b, a| *b - *a <= 1e-9);
+        Ok(sorted)
+    }
+
+    /// A size (m): finite and within [`MIN_SIZE`]..=[`MAX_SIZE`] (or
+    /// 0..=[`MAX_SIZE`] when `zero_ok`); `what` names it in the message.
+    fn size(&self, field: &str, value: f64, zero_ok: bool, what: &str) -> Result<f64, SceneError> {
+        let (lo, sign) = if zero_ok { (0.0, "≥ 0") } else { (MIN_SIZE, "> 0") };
+        if !(value >= 0.0 && (zero_ok || value > 0.0)) {
+            return self.num(field, value, false, &format!("{what} must be {sign} m"));
+        }
+        self.num(
+            field,
+            value,
+            (lo..=MAX_SIZE).contains(&value),
+            &format!(
+                "{what} must lie in {lo:e}..={MAX_SIZE:e} m (the model places handles to 1e-9 m and cannot \
+                 resolve less; a million kilometres is beyond any dance and keeps products of sizes far from \
+                 overflowing)"
+            ),
+        )
+    }
+
+    /// An S-curve's radius ratio: finite and within
+    /// 1/[`MAX_RADIUS_RATIO`]..=[`MAX_RADIUS_RATIO`].
+    fn ratio(&self, field: &str, k: f64) -> Result<f64, SceneError> {
+        self.num(
+            field,
+            k,
+            (1.0 / MAX_RADIUS_RATIO..=MAX_RADIUS_RATIO).contains(&k),
+            "the radius ratio must lie in 1e-4..=1e4 (beyond it the smaller arc is too small beside the larger \
+             for double precision to keep them tangent)",
+        )
+    }
+
+    /// A whole number of at most `max`.
+    fn count(&self, field: &str, n: u32, max: u32) -> Result<(), SceneError> {
+        if n > max {
+            return Err(self.err(field, format!("at most {max}, got {n}")));
+        }
+        Ok(())
+    }
+}
