@@ -9,19 +9,23 @@
 //! Symbols: θ polar angle (rad), b = p/(2π) spiral constant (m/rad), s arc
 //! length (m), κ curvature (1/m).
 
+mod bend;
 mod composite;
+mod fit;
 mod formations;
 mod scurve;
 mod segment;
 mod spiral;
+mod spline;
 
+pub use self::bend::Bend;
 pub use self::composite::{CompositeError, CompositePath, JointTolerance, PathPiece};
-pub use self::formations::{
-    circle, double_spiral, figure_eight, serpentine, spline, start_for, Bend, FormationError, SplineOptions,
-};
+pub use self::fit::start_for;
+pub use self::formations::{circle, double_spiral, figure_eight, serpentine, FormationError};
 pub use self::scurve::{SCurve, TurnaroundError, TurnaroundSpec, MAX_RADIUS_RATIO};
 pub use self::segment::{Arc, Line};
 pub use self::spiral::{Spiral, SpiralDirection};
+pub use self::spline::{spline, SplineOptions};
 
 use crate::units::{Meter, PerMeter};
 use nalgebra::{Point2, Vector2};
