@@ -256,6 +256,8 @@ pub struct EngineFigures {
     pub max_path_error: f64,
     /// Engine steps taken.
     pub steps: u64,
+    /// How the engine's error control used rapier's Gauss–Seidel sweeps.
+    pub sweeps: crate::engine::SweepStats,
 }
 
 /// Runs `scene` with the engine model on the scene's sample times (for a
@@ -292,6 +294,11 @@ pub fn run_engine_with_progress(scene: &Scene, progress: &dyn Fn(f64)) -> Result
         figures.max_joint_error = figures.max_joint_error.max(m.max_joint_gap());
         figures.max_path_error = figures.max_path_error.max(m.max_path_distance());
         figures.steps += m.steps();
+        let s = m.sweep_stats();
+        figures.sweeps.raised_steps += s.raised_steps;
+        figures.sweeps.raises += s.raises;
+        figures.sweeps.max_used = figures.sweeps.max_used.max(s.max_used);
+        figures.sweeps.total_sweeps += s.total_sweeps;
     };
     match &scene.study {
         Study::MinPitch { .. } | Study::MaxHeadSpeed { .. } => {
@@ -350,6 +357,15 @@ pub fn run_engine_with_progress(scene: &Scene, progress: &dyn Fn(f64)) -> Result
     report
         .figures
         .push(("engine_steps".into(), serde_json::json!(figures.steps)));
+    report.figures.push((
+        "engine_sweeps".into(),
+        serde_json::json!({
+            "raised_steps": figures.sweeps.raised_steps,
+            "raises": figures.sweeps.raises,
+            "max_per_substep": figures.sweeps.max_used,
+            "mean_per_substep": figures.sweeps.total_sweeps as f64 / figures.steps.max(1) as f64,
+        }),
+    ));
     Ok((report, figures))
 }
 

@@ -6,6 +6,7 @@
 //! This module is the only place in the crate that names rapier2d or glam
 //! types; `convert.rs` holds the one boundary between them and nalgebra.
 
+mod adaptive;
 mod contacts;
 mod convert;
 mod drive;
@@ -16,6 +17,7 @@ mod projection;
 mod settings;
 mod world;
 
+pub use self::adaptive::SweepStats;
 pub use self::contacts::EngineContact;
 pub use self::error::EngineError;
 pub use self::model::EngineModel;

@@ -7,6 +7,7 @@
 //! head and the path joints of `drive.rs` are its only inputs. After every
 //! step the health checks of `health.rs` run.
 
+use super::adaptive::{SweepControl, SweepStats};
 use super::contacts::{ContactWatch, StartedPairs};
 use super::drive::Driver;
 use super::health::{self, HealthFigures};
@@ -35,6 +36,8 @@ pub struct EngineModel<'a> {
     steps: u64,
     /// Largest health figures seen since the start.
     worst: HealthFigures,
+    /// Sweeps per substep of the next step (`adaptive.rs`).
+    sweeps: SweepControl,
 }
 
 impl std::fmt::Debug for EngineModel<'_> {
@@ -90,13 +93,7 @@ impl<'a> EngineModel<'a> {
                 found: lens.iter().copied().min().unwrap_or(0),
             });
         }
-        let mut cw = ChainWorld::build(
-            dragon,
-            initial,
-            settings.dt(),
-            settings.substeps,
-            settings.warmstart_joints,
-        );
+        let mut cw = ChainWorld::build(dragon, initial, &settings);
         let driver = Driver::new(&mut cw, initial, settings.path_correction);
         Ok(Self {
             path,
@@ -108,6 +105,7 @@ impl<'a> EngineModel<'a> {
             t: initial.t,
             steps: 0,
             worst: HealthFigures::default(),
+            sweeps: SweepControl::new(&settings),
         })
     }
 
@@ -131,6 +129,10 @@ impl<'a> EngineModel<'a> {
     pub fn max_path_distance(&self) -> Meter {
         self.worst.max_path_distance
     }
+    /// How the error control used rapier's Gauss–Seidel sweeps so far.
+    pub fn sweep_stats(&self) -> SweepStats {
+        self.sweeps.stats
+    }
 
     /// One step of `dt` (s) ending at `t_end` (s), reporting events to `events`.
     fn step_to(
@@ -143,6 +145,7 @@ impl<'a> EngineModel<'a> {
         self.driver
             .prepare(&mut self.cw, self.path, &self.now, q_head, self.t, dt)?;
         self.cw.world.integration_parameters.dt = dt;
+        self.cw.world.integration_parameters.num_internal_pgs_iterations = self.sweeps.level();
         self.cw.world.step_with_events(&(), events);
         self.t = t_end;
         self.steps += 1;
@@ -156,6 +159,7 @@ impl<'a> EngineModel<'a> {
         )?;
         self.worst.max_joint_gap = self.worst.max_joint_gap.max(fig.max_joint_gap);
         self.worst.max_path_distance = self.worst.max_path_distance.max(fig.max_path_distance);
+        self.sweeps.after_step(fig.max_joint_gap.max(fig.max_path_distance));
         Ok(())
     }
 

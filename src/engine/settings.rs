@@ -36,6 +36,17 @@ pub struct EngineSettings {
     /// Whether rapier warm-starts joint impulses from the previous step
     /// (default: `true`; measured to make no difference to question 1).
     pub warmstart_joints: bool,
+    /// Fewest Gauss–Seidel sweeps per substep (rapier's
+    /// `num_internal_pgs_iterations`), where every step starts (default: `1`).
+    pub pgs_iterations: usize,
+    /// Most Gauss–Seidel sweeps per substep the error control may use
+    /// (default: `32`; equal to `pgs_iterations` turns the control off).
+    pub max_pgs_iterations: usize,
+    /// Residual the error control holds each step to (m) (default: `1e-6`):
+    /// the largest joint gap or handle distance from the path after a step.
+    /// Above it the next step gets twice the sweeps, below an eighth of it
+    /// half as many (see `adaptive.rs`).
+    pub residual_target: Meter,
     /// Largest allowed gap between the two bodies at any handle joint (m)
     /// (default: `1e-3`).
     pub joint_tolerance: Meter,
@@ -58,6 +69,9 @@ impl EngineSettings {
             substeps: 4,
             path_correction: true,
             warmstart_joints: true,
+            pgs_iterations: 1,
+            max_pgs_iterations: 32,
+            residual_target: 1e-6,
             joint_tolerance: 1e-3,
             path_tolerance: 1e-3,
         }
@@ -85,6 +99,19 @@ impl EngineSettings {
         }
         if self.substeps == 0 || self.substeps > 1000 {
             return bad("substeps", self.substeps as f64, "must be in 1..=1000");
+        }
+        if self.pgs_iterations == 0 || self.pgs_iterations > 1000 {
+            return bad("pgs_iterations", self.pgs_iterations as f64, "must be in 1..=1000");
+        }
+        if self.max_pgs_iterations < self.pgs_iterations || self.max_pgs_iterations > 1000 {
+            return bad(
+                "max_pgs_iterations",
+                self.max_pgs_iterations as f64,
+                "must be in pgs_iterations..=1000",
+            );
+        }
+        if !(self.residual_target.is_finite() && self.residual_target > 0.0) {
+            return bad("residual_target", self.residual_target, "must be finite and > 0");
         }
         if self.joint_tolerance.is_nan() || self.joint_tolerance <= 0.0 {
             return bad("joint_tolerance", self.joint_tolerance, "must be > 0 (may be infinite)");

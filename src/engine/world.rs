@@ -8,9 +8,9 @@
 //! (+L_k/2, 0) and the rear hole at (−L_k/2, 0), L_k the handle spacing.
 
 use super::convert::{point_from_rapier, to_rapier, vec_from_rapier, vec_to_rapier};
+use super::EngineSettings;
 use crate::chain::ChainState;
 use crate::dragon::DragonSpec;
-use crate::units::Second;
 use nalgebra::{Point2, Vector2};
 use rapier2d_f64::prelude::*;
 
@@ -44,13 +44,14 @@ impl ChainWorld {
     /// Builds the world with every board placed from `state` (positions,
     /// tangents and speeds of all handles), time step `dt` (s) and
     /// `substeps` solver substeps.
-    pub fn build(dragon: &DragonSpec, state: &ChainState, dt: Second, substeps: usize, warmstart_joints: bool) -> Self {
+    pub fn build(dragon: &DragonSpec, state: &ChainState, settings: &EngineSettings) -> Self {
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::ZERO;
         let params = &mut world.integration_parameters;
-        params.dt = dt;
-        params.num_solver_iterations = substeps;
-        params.warmstart_joints = warmstart_joints;
+        params.dt = settings.dt();
+        params.num_solver_iterations = settings.substeps;
+        params.num_internal_pgs_iterations = settings.pgs_iterations;
+        params.warmstart_joints = settings.warmstart_joints;
         params.max_ccd_substeps = 0;
 
         let ground = world.insert_body(RigidBodyBuilder::fixed());

@@ -1,0 +1,176 @@
+//! Error control of rapier's Gauss–Seidel sweeps: each step is solved with
+//! as many sweeps per substep (`num_internal_pgs_iterations`) as the last
+//! steps' residuals asked for, and why that, of everything tried, is what
+//! the engine model does about its error off the smooth spiral.
+//!
+//! # Where the error comes from (measured, December 2026, rapier2d-f64 0.36.1)
+//!
+//! Off the spiral the engine's error is **along the path and grows link by
+//! link towards the tail**: on question 4 at t = 13 s (120 Hz, 4 substeps,
+//! 32 sweeps) handle 1 is 4.9e-5 m ahead of the analytic model, handle 20
+//! 2.9e-4 m, handle 99 1.4e-3 m, handle 219 2.45e-3 m, while every handle is
+//! within 2.2e-7 m of the path and the speeds behind the head are 1.3 % (handles
+//! 2–6) to 13 % (the tail) high. The chain is *stretched*, about 1.1e-5 m per
+//! hinge: the hinge rows are not converged. Each hinge carries the force that
+//! the boards behind it need, and projected Gauss–Seidel carries a change of
+//! that force about one link per sweep (rapier colours the joints, so one
+//! sweep solves every other hinge, then the rest, then the path slots). The
+//! unconverged rows act as springs, and the chain rings: on the serpentine's
+//! lead-in the tail's error swings between 2e-3 and 1.4e-2 m every half
+//! second, and on question 1 with 1 substep × 8 sweeps it swings ±1e-4 m with
+//! a period of about 4 s from the first second on.
+//!
+//! Why the force is rebuilt from nothing at every substep: **rapier 0.36
+//! applies each joint's warm-start impulse immediately before solving that
+//! same joint** (`staged_island_solver/worker.rs`, "joint warm-starting is
+//! fused into the first biased pass"). For an equality row that solve is an
+//! exact projection along M⁻¹Jᵀ, the very direction in which the warm impulse
+//! moved the velocities, so the row's own solve undoes its warm start.
+//! Measured: `warmstart_joints` on or off, `warmstart_coefficient` 1, 0.5 or
+//! 0, the stored impulses multiplied by 1000 before each step: the serpentine's
+//! first 10 s give 5.458e-3 m in every case, to every printed digit; a chain of
+//! 20 boxes hanging under gravity ends at the same point to 1e-14 m
+//! (`tests/engine_probe.rs`).
+//!
+//! What else was measured (serpentine, first 10 or 30 s, 120 Hz, 4 substeps,
+//! 1 sweep unless said; largest handle error against the analytic model):
+//!
+//! | change | error (m) |
+//! |---|---|
+//! | none (10 s / 30 s) | 5.46e-3 / 1.43e-2 |
+//! | joint softness 1e4 Hz, ζ = 1 / 1e3 Hz, ζ = 1 / 1e6 Hz, ζ = 0.2 or 5 (10 s) | 5.56e-3 / 8.02e-3 / 5.46e-3 |
+//! | stabilisation sweeps 0 / 2 (10 s) | 5.54e-3 / 5.37e-3 |
+//! | boards 2 % / 5 % / 10 % lighter than the one ahead (30 s) | 3.7e-3 / 7.1e-3 / 6.7e-2 |
+//! | the same with 8 sweeps (30 s; uniform boards: 6.8e-4) | 1.9e-4 / 1.3e-4 / 1.8e-4, speed errors 1.8e-3 / 7.2e-3 / 4.2e-2 m/s |
+//! | boards 20 % lighter than the one ahead (30 s) | the chain flies apart (3.8 m) |
+//! | each board pushed by the force that repeats its last acceleration | flies apart (any gain 0.02–1) |
+//! | a spring (1–20 Hz) along each slot towards the predicted point | 0.26 m, or flies apart |
+//! | the prediction's acceleration term seeded at the start (question 1) | identical to every digit |
+//!
+//! The forces fed forward from the chain's own motion close a loop through
+//! rapier's position correction (a closed gap shows as a velocity jump, i.e. as
+//! a large acceleration) and it is unstable; the prediction only places each
+//! slot along the path, where a slot is free anyway. Board masses only change
+//! the solver's conditioning (the chain is fully constrained), but grading them
+//! enough to help makes the light tail boards' speeds noisy. So the one
+//! remedy that works is more sweeps, and sweeps are cheaper than substeps or a
+//! higher step rate (question 4, −5 to 20 s, 120 Hz × 4 substeps, wall time on
+//! the loaded 2-core machine):
+//!
+//! | sweeps per substep | error (m) | wall (s) |
+//! |---|---|---|
+//! | 1 | 1.44e-1 | 0.57 |
+//! | 8 | 3.64e-2 | 1.08 |
+//! | 32 | 2.71e-3 | 1.82 |
+//! | 128 | 7.05e-4 | 6.13 |
+//! | 16, at 240 Hz | 4.61e-3 | 3.21 |
+//!
+//! The error falls only about as 1/sweeps, so 1e-4 m on question 4 would take
+//! some thousand sweeps per substep, far outside the speed budget; where the
+//! motion is smooth more sweeps do not help at all (question 1, 30 s: 8.2e-7 m
+//! with 4 substeps × 1 sweep, 3.6e-5 m with 2 × 4, 1.25e-4 m with 1 × 8).
+//!
+//! # The control
+//!
+//! Hence sweeps on demand. The residuals that show the unconverged rows are
+//! the joint gaps and the handles' distances from the path: after every step,
+//! the largest of them above `residual_target` doubles the sweeps of the next
+//! step (up to `max_pgs_iterations`), one below an eighth of it halves them
+//! (down to `pgs_iterations`). The control is feedback, not a retake: a step
+//! that missed the target is kept, and rapier's position correction closes its
+//! gaps in the next step, which is then solved with more sweeps. On question 1
+//! the residual stays below 5e-7 m and every step keeps one sweep; on question
+//! 4 and the formations it holds every run well inside the joint and path
+//! tolerances, so each runs to its end (at one sweep question 4 stopped at
+//! t = 10.26 s with a 1.008e-3 m gap at handle 2).
+
+use super::EngineSettings;
+use crate::units::Meter;
+
+/// How the sweep count was used over a run.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SweepStats {
+    /// Steps solved with more than the fewest sweeps.
+    pub raised_steps: u64,
+    /// Times the count was doubled.
+    pub raises: u64,
+    /// Largest sweep count used.
+    pub max_used: usize,
+    /// Sum over steps of the sweeps per substep (for the mean).
+    pub total_sweeps: u64,
+}
+
+/// The sweep count of the next step and its history.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SweepControl {
+    level: usize,
+    min: usize,
+    max: usize,
+    target: Meter,
+    pub stats: SweepStats,
+}
+
+impl SweepControl {
+    /// Starts at the fewest sweeps of `settings`.
+    pub fn new(settings: &EngineSettings) -> Self {
+        Self {
+            level: settings.pgs_iterations,
+            min: settings.pgs_iterations,
+            max: settings.max_pgs_iterations,
+            target: settings.residual_target,
+            stats: SweepStats::default(),
+        }
+    }
+
+    /// Sweeps per substep for the next step.
+    pub fn level(&self) -> usize {
+        self.level
+    }
+
+    /// Records a step solved at the current level whose largest residual
+    /// (joint gap or path distance) was `residual` (m), and sets the level
+    /// of the next step.
+    pub fn after_step(&mut self, residual: Meter) {
+        self.stats.total_sweeps += self.level as u64;
+        self.stats.max_used = self.stats.max_used.max(self.level);
+        if self.level > self.min {
+            self.stats.raised_steps += 1;
+        }
+        if (residual.is_nan() || residual > self.target) && self.level < self.max {
+            self.level = (2 * self.level).min(self.max);
+            self.stats.raises += 1;
+        } else if residual < self.target / 8.0 && self.level > self.min {
+            self.level = (self.level / 2).max(self.min);
+        }
+    }
+}
+
+#[cfg(test)]
+mod test {
+    use super::*;
+
+    #[test]
+    fn sweeps_double_above_the_target_and_halve_well_below_it() {
+        let settings = EngineSettings {
+            pgs_iterations: 1,
+            max_pgs_iterations: 8,
+            residual_target: 1e-6,
+            ..EngineSettings::default()
+        };
+        let mut c = SweepControl::new(&settings);
+        for expected in [2, 4, 8, 8] {
+            c.after_step(1e-5);
+            assert_eq!(c.level(), expected);
+        }
+        c.after_step(5e-7);
+        assert_eq!(c.level(), 8, "between target/8 and target the level holds");
+        for expected in [4, 2, 1, 1] {
+            c.after_step(1e-8);
+            assert_eq!(c.level(), expected);
+        }
+        assert_eq!(c.stats.raises, 3);
+        assert_eq!(c.stats.max_used, 8);
+        c.after_step(f64::NAN);
+        assert_eq!(c.level(), 2, "a NaN residual counts as above the target");
+    }
+}
