@@ -2,7 +2,7 @@
 //! Nothing is written unless every scene ran.
 
 use crate::analytic::{AnalyticModel, HeadMotion};
-use crate::compare::{compare_states, comparison_csv};
+use crate::compare::{compare_states, comparison_csv, locate};
 use crate::output::{
     animation_html, dragon_picture, error_plot, human_summary, report_animation, report_files, report_pictures,
     summary_json, write_file_atomic, write_report, Animation, AnimationModel, DragonPicture, ImageFormat,
@@ -245,6 +245,9 @@ pub fn run() -> anyhow::Result<()> {
                 .collect();
             let (a, e): (Vec<_>, Vec<_>) = common.into_iter().unzip();
             let c = compare_states(&a, &e);
+            let path = scene.path.as_ref();
+            let worst_position = c.worst_position.and_then(|r| locate(path, &a, &r, r.position_error));
+            let worst_speed = c.worst_speed.and_then(|r| locate(path, &a, &r, r.speed_error.abs()));
             let summary = serde_json::json!({
                 "scene": scene.stem,
                 "study": scene.study.kind(),
@@ -252,6 +255,13 @@ pub fn run() -> anyhow::Result<()> {
                 "max_position_error": c.max_position_error,
                 "rms_position_error": c.rms_position_error,
                 "max_speed_error": c.max_speed_error,
+                "max_position_error_at": worst_position,
+                "max_speed_error_at": worst_speed,
+                "engine_sweeps": {
+                    "raised_steps": figures.sweeps.raised_steps,
+                    "raises": figures.sweeps.raises,
+                    "max_per_substep": figures.sweeps.max_used,
+                },
                 "max_joint_error": figures.max_joint_error,
                 "max_path_error": figures.max_path_error,
                 "engine_steps": figures.steps,
@@ -277,8 +287,22 @@ pub fn run() -> anyhow::Result<()> {
             bytes.push(b'\n');
             files.push(("summary.json".to_string(), bytes));
             let dir = write_report(&out, &format!("{}-compare", scene.stem), &files)?;
+            let at = worst_position.map_or(String::new(), |w| {
+                format!(
+                    " at t = {} s, handle {}, s = {:.3} m (curvature {:.4} 1/m{})",
+                    w.t,
+                    w.handle,
+                    w.s,
+                    w.curvature,
+                    if w.curvature_jump_nearby > 1e-9 {
+                        format!(", a jump of {:.4} 1/m within 1.65 m", w.curvature_jump_nearby)
+                    } else {
+                        String::new()
+                    }
+                )
+            });
             eprintln!(
-                "{}: engine vs analytic over {} samples: max position error {:.3e} m (rms {:.3e} m), \
+                "{}: engine vs analytic over {} samples: max position error {:.3e} m{at} (rms {:.3e} m), \
                  max speed error {:.3e} m/s, max joint error {:.3e} m; written to {}",
                 scene.stem,
                 c.per_time.len(),

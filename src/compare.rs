@@ -3,10 +3,13 @@
 //! Both models are sampled at the same instants; for each instant and
 //! handle the position error is the distance (m) between the two models'
 //! handle positions and the speed error the difference of their speeds
-//! (m/s).
+//! (m/s). [`locate`] says where on the path the largest of each occurred:
+//! the time, the handle, its arc length and the path's curvature there, so
+//! that an error can be told apart as a curvature jump, an arc or a line.
 
 use crate::chain::ChainState;
-use crate::units::{Meter, MeterPerSecond, Second};
+use crate::path::Path;
+use crate::units::{Meter, MeterPerSecond, PerMeter, Second};
 
 /// Errors of one handle at one instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -34,6 +37,51 @@ pub struct Comparison {
     pub rms_position_error: Meter,
     /// Largest |speed error| (m/s).
     pub max_speed_error: MeterPerSecond,
+    /// The row of the largest position error (`None` when nothing was compared).
+    pub worst_position: Option<ComparisonRow>,
+    /// The row of the largest |speed error|.
+    pub worst_speed: Option<ComparisonRow>,
+}
+
+/// Where on the path an error occurred.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct ErrorSite {
+    /// Time (s).
+    pub t: Second,
+    /// Handle index (0 = the head's front handle).
+    pub handle: usize,
+    /// The error there (m for positions, m/s for speeds).
+    pub error: f64,
+    /// Arc length of the handle on the path (m), from the analytic state.
+    pub s: Meter,
+    /// Signed curvature of the path there (1/m; 0 on a line).
+    pub curvature: PerMeter,
+    /// Largest |curvature change| (1/m) within one handle spacing of board
+    /// length (±1.65 m of arc) around the handle: non-zero near a joint of
+    /// two pieces, where the curvature jumps.
+    pub curvature_jump_nearby: PerMeter,
+}
+
+/// Where `row` (an error of `error`) lies on `path`, reading the handle's
+/// arc length from the analytic state at the same instant.
+pub fn locate(path: &dyn Path, analytic: &[ChainState], row: &ComparisonRow, error: f64) -> Option<ErrorSite> {
+    let st = analytic.iter().find(|a| a.t == row.t)?;
+    let s = *st.s.get(row.handle)?;
+    let k = path.curvature(s);
+    let (lo, hi) = path.s_range();
+    // Sample the curvature at 5 cm steps over ±1.65 m and keep the largest jump from k.
+    let jump = (-33..=33)
+        .map(|j| (s + 0.05 * f64::from(j)).clamp(lo, hi))
+        .map(|x| (path.curvature(x) - k).abs())
+        .fold(0.0, f64::max);
+    Some(ErrorSite {
+        t: row.t,
+        handle: row.handle,
+        error,
+        s,
+        curvature: k,
+        curvature_jump_nearby: jump,
+    })
 }
 
 /// Compares `engine` against `analytic`, instant by instant (the shorter
@@ -49,12 +97,19 @@ pub fn compare_states(analytic: &[ChainState], engine: &[ChainState]) -> Compari
             sum_sq += position_error * position_error;
             worst_p = worst_p.max(position_error);
             worst_v = worst_v.max(speed_error.abs());
-            c.rows.push(ComparisonRow {
+            let row = ComparisonRow {
                 t: a.t,
                 handle: h,
                 position_error,
                 speed_error,
-            });
+            };
+            if c.worst_position.is_none_or(|w| position_error > w.position_error) {
+                c.worst_position = Some(row);
+            }
+            if c.worst_speed.is_none_or(|w| speed_error.abs() > w.speed_error.abs()) {
+                c.worst_speed = Some(row);
+            }
+            c.rows.push(row);
         }
         c.per_time.push((a.t, worst_p, worst_v));
         c.max_position_error = c.max_position_error.max(worst_p);
@@ -105,5 +160,33 @@ mod tests {
         assert!((c.max_position_error - 0.003).abs() < 1e-12);
         assert!((c.max_speed_error - 0.002).abs() < 1e-12);
         assert!((c.rms_position_error - (0.003f64.powi(2) / 2.0).sqrt()).abs() < 1e-12);
+        assert_eq!(c.worst_position.map(|r| r.handle), Some(1));
+        assert_eq!(c.worst_speed.map(|r| r.handle), Some(1));
+    }
+
+    #[test]
+    fn an_error_is_located_by_arc_length_and_curvature() {
+        let path = crate::path::serpentine(8.0, 2, 10.0).expect("path");
+        // The lead-in ends at the first arc's start; read s there off the path.
+        let (s0, _) = path.s_range();
+        let joint = s0 + 10.0;
+        let mut a = state(0.0, &[0.0, 0.0], &[1.0, 1.0]);
+        a.s = vec![joint + 2.0, joint - 0.5];
+        let row = ComparisonRow {
+            t: 0.0,
+            handle: 1,
+            position_error: 1e-3,
+            speed_error: 0.0,
+        };
+        let site = locate(&path, &[a.clone()], &row, 1e-3).expect("site");
+        assert_eq!((site.handle, site.s), (1, joint - 0.5));
+        assert!(site.curvature.abs() < 1e-12, "on the lead-in line: {}", site.curvature);
+        assert!(
+            (site.curvature_jump_nearby - 1.0 / 8.0).abs() < 1e-9,
+            "0.5 m before the first arc"
+        );
+        let on_arc = ComparisonRow { handle: 0, ..row };
+        let site = locate(&path, &[a], &on_arc, 1e-3).expect("site");
+        assert!((site.curvature.abs() - 1.0 / 8.0).abs() < 1e-9);
     }
 }
