@@ -1,16 +1,20 @@
-//! One step of the engine model with the contest's 223-board dragon on the
-//! question 1 spiral, at the default and the fast settings.
+//! The engine model's cost: one step of the contest's 223-board dragon on
+//! the question 1 spiral (default and fast settings), and the whole engine
+//! runs the speed goals name: the 300 s of question 1 (goal ≤ 5 s) and the
+//! 200 s of question 4 (goal ≤ 10 s), both at the default settings.
 //!
-//! Each iteration is one `EngineModel::step()`: head drive, path-joint
-//! re-anchoring, rapier's step and the health checks. The model is built
-//! once per settings (at t = 0 s) and stepped on; the benchmark stays well
-//! inside the 300 s the question covers.
+//! The step bench rebuilds its model (untimed) every 60 s of simulated time:
+//! stepped on for ever, the head would reach the spiral's centre (at 60 Hz
+//! after about 442 s) and the model would stop.
 
 use benchdragon::analytic::{HeadIntegrator, HeadMotion};
 use benchdragon::dragon::DragonSpec;
 use benchdragon::engine::{EngineModel, EngineSettings};
 use benchdragon::path::Spiral;
+use benchdragon::run::run_engine;
+use benchdragon::scene::load_scene;
 use criterion::{criterion_group, criterion_main, Criterion};
+use std::time::{Duration, Instant};
 
 /// The binary's allocator (see `Cargo.toml`), so that the benches time what `run` does.
 #[global_allocator]
@@ -22,15 +26,54 @@ fn engine_step(c: &mut Criterion) {
     let q0 = path.q_of_theta(32.0 * std::f64::consts::PI);
     let mut group = c.benchmark_group("engine_step");
     for (name, settings) in [("default", EngineSettings::default()), ("fast", EngineSettings::fast())] {
-        let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, 400.0);
-        let Ok(mut model) = EngineModel::new(&path, &dragon, head, settings, 0.0) else {
-            eprintln!("engine model could not be built for {name}");
-            continue;
+        let build = || {
+            let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, 400.0);
+            EngineModel::new(&path, &dragon, head, settings, 0.0)
         };
+        if let Err(e) = build() {
+            eprintln!("engine model could not be built for {name}: {e}");
+            continue;
+        }
+        group.bench_function(name, |b| {
+            b.iter_custom(|iters| {
+                let mut model = build().expect("engine model");
+                let mut total = Duration::ZERO;
+                for _ in 0..iters {
+                    if model.time() > 60.0 {
+                        model = build().expect("engine model");
+                    }
+                    let start = Instant::now();
+                    model.step().expect("engine step");
+                    total += start.elapsed();
+                }
+                total
+            })
+        });
+    }
+    group.finish();
+}
+
+/// One whole engine run of a scene in `scenes/` at its default settings.
+fn engine_runs(c: &mut Criterion) {
+    let mut group = c.benchmark_group("engine_run");
+    group.sample_size(10).measurement_time(Duration::from_secs(60));
+    for (name, stem) in [("q1_300s", "q1_coil_in"), ("q4_200s", "q4_turnaround")] {
+        let file = format!("{}/scenes/{stem}.ron", env!("CARGO_MANIFEST_DIR"));
+        let mut scene = match load_scene(std::path::Path::new(&file)) {
+            Ok(s) => s,
+            Err(e) => {
+                eprintln!("{stem}: {e}");
+                continue;
+            }
+        };
+        // The trajectory only: question 4's shortening study is analytic.
+        if let benchdragon::scene::Study::Turnaround { report_times, .. } = &mut scene.study {
+            report_times.clear();
+        }
         group.bench_function(name, |b| {
             b.iter(|| {
-                if let Err(e) = model.step() {
-                    panic!("engine step failed: {e}");
+                if let Err(e) = run_engine(&scene) {
+                    panic!("{stem}: {e}");
                 }
             })
         });
@@ -38,5 +81,5 @@ fn engine_step(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, engine_step);
+criterion_group!(benches, engine_step, engine_runs);
 criterion_main!(benches);
