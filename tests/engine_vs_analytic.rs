@@ -2,8 +2,11 @@
 //!
 //! Contract: at default settings the engine's handles stay within 1e-5 m of
 //! the analytic ones on question 1; its first contact on question 2 falls
-//! within one engine step of the analytic 412.473837682 s, between boards
-//! 0 and 8; without the path correction the chain leaves the path.
+//! within 4e-4 s of the analytic 412.473837682 s (measured 7.6e-5 s, one
+//! step is 8.3e-3 s), between boards 0 and 8; without the path correction
+//! the chain leaves the path by 0.05 m within 1.2 s (measured 1.075 s, the
+//! README's "0.05 m by 1.1 s"). The measurement tables (ignored tests) assert
+//! that the errors fall with the step rate.
 
 use benchdragon::analytic::{AnalyticModel, HeadIntegrator, HeadMotion};
 use benchdragon::dragon::DragonSpec;
@@ -84,7 +87,14 @@ fn engine_finds_the_question_two_contact_within_one_step() {
         .expect("a contact before 420 s");
     println!("{contact:?}, error {:.3e} s", contact.time - ANALYTIC_CONTACT_TIME);
     assert_eq!(contact.boards, (0, 8));
-    assert!((contact.time - ANALYTIC_CONTACT_TIME).abs() < settings.dt());
+    // Measured 7.6e-5 s (1.55e-4 s before the error control): the linear
+    // interpolation of the manifold distance between two readings.
+    let err = (contact.time - ANALYTIC_CONTACT_TIME).abs();
+    assert!(
+        err < 4e-4,
+        "contact {err:.3e} s from the analytic time (one step is {:.3e} s)",
+        settings.dt()
+    );
 }
 
 #[test]
@@ -100,7 +110,8 @@ fn without_path_correction_the_chain_leaves_the_path() {
     match engine.advance_to(30.0) {
         Err(EngineError::OffPath { t, distance, .. }) => {
             println!("left the path by {distance:.3} m at t = {t:.3} s");
-            assert!(t < 30.0);
+            assert!(distance > 0.05, "{distance} m");
+            assert!(t < 1.2, "0.05 m off the path only at t = {t} s");
         }
         other => panic!("expected the chain to leave the path, got {other:?}"),
     }
@@ -128,6 +139,7 @@ fn engine_follows_the_analytic_chain_for_the_full_three_hundred_seconds() {
 fn contact_time_table() {
     let (path, dragon) = question_one();
     println!("| step (Hz) | contact time (s) | error vs analytic (s) | step (s) | boards |");
+    let mut errors = Vec::new();
     for hz in [60.0, 120.0, 240.0, 480.0] {
         let settings = EngineSettings {
             step_hz: hz,
@@ -136,16 +148,28 @@ fn contact_time_table() {
         let contact = EngineModel::new(&path, &dragon, head(&path, 420.0), settings, 405.0)
             .and_then(|mut m| m.first_contact(420.0));
         match contact {
-            Ok(Some(c)) => println!(
-                "| {hz} | {:.9} | {:.2e} | {:.2e} | {:?} |",
-                c.time,
-                c.time - ANALYTIC_CONTACT_TIME,
-                1.0 / hz,
-                c.boards
-            ),
-            other => println!("| {hz} | {other:?} | | | |"),
+            Ok(Some(c)) => {
+                println!(
+                    "| {hz} | {:.9} | {:.2e} | {:.2e} | {:?} |",
+                    c.time,
+                    c.time - ANALYTIC_CONTACT_TIME,
+                    1.0 / hz,
+                    c.boards
+                );
+                assert_eq!(c.boards, (0, 8));
+                assert!(
+                    (c.time - ANALYTIC_CONTACT_TIME).abs() < 1.0 / hz,
+                    "{hz} Hz: not within one step"
+                );
+                errors.push((c.time - ANALYTIC_CONTACT_TIME).abs());
+            }
+            other => panic!("| {hz} | {other:?} | | | |"),
         }
     }
+    assert!(
+        errors[3] < errors[0] / 4.0,
+        "the contact time does not converge: {errors:?}"
+    );
 }
 
 #[test]
@@ -164,13 +188,30 @@ fn convergence_table() {
         .unwrap_or_else(|| vec![60.0, 120.0, 240.0, 480.0]);
     println!("span {span} s, {base:?}");
     println!("| step (Hz) | max position error (m) | max speed error (m/s) | wall (s) | CPU (s) |");
+    let mut rows = Vec::new();
     for hz in rates {
         let settings = EngineSettings { step_hz: hz, ..base };
         match compare(settings, span) {
-            Ok((pos, speed, wall, cpu)) => println!("| {hz} | {pos:.2e} | {speed:.2e} | {wall:.2} | {cpu:.2} |"),
-            Err(e) => println!("| {hz} | failed: {e} | | |"),
+            Ok((pos, speed, wall, cpu)) => {
+                println!("| {hz} | {pos:.2e} | {speed:.2e} | {wall:.2} | {cpu:.2} |");
+                rows.push((hz, pos, speed));
+            }
+            Err(e) => panic!("| {hz} | failed: {e} | | |"),
         }
     }
+    // The error must fall as the step rate rises: from the slowest rate to
+    // the fastest, the speed error (first order in the step) by at least the
+    // rate ratio over two, the position error by at least that too.
+    let (first, last) = (rows[0], rows[rows.len() - 1]);
+    let gain = last.0 / first.0 / 2.0;
+    assert!(
+        last.1 < first.1 / gain,
+        "position error does not fall with the step rate: {rows:?}"
+    );
+    assert!(
+        last.2 < first.2 / gain,
+        "speed error does not fall with the step rate: {rows:?}"
+    );
 }
 
 #[test]

@@ -1,0 +1,146 @@
+//! Measurement harness for the engine model (all tests ignored): runs one
+//! scene in both models over a chosen span with chosen settings and prints
+//! the largest errors and where they occurred.
+//!
+//! `PROBE_SCENE=q4_turnaround PROBE_T0=-20 PROBE_T1=30 PROBE_HZ=120 PROBE_SUB=4
+//!  cargo test --release --test engine_probe -- --ignored --nocapture`
+
+use benchdragon::compare::compare_states;
+use benchdragon::run::{run_analytic, run_engine};
+use benchdragon::scene::{load_scene, Study};
+use std::time::Instant;
+
+fn env_f(k: &str) -> Option<f64> {
+    std::env::var(k).ok().and_then(|s| s.parse().ok())
+}
+
+#[test]
+#[ignore = "measurement; configure with PROBE_* variables"]
+fn probe() {
+    let name = std::env::var("PROBE_SCENE").unwrap_or_else(|_| "q4_turnaround".into());
+    let p = format!("{}/scenes/{name}.ron", env!("CARGO_MANIFEST_DIR"));
+    let mut scene = load_scene(std::path::Path::new(&p)).expect("scene");
+    let t0 = env_f("PROBE_T0").unwrap_or(scene.times[0]);
+    let t1 = env_f("PROBE_T1").unwrap_or(scene.t_end);
+    let dt = env_f("PROBE_DT").unwrap_or(1.0);
+    let n = ((t1 - t0) / dt).round() as usize;
+    scene.times = (0..=n).map(|k| t0 + k as f64 * dt).collect();
+    scene.t_end = t1;
+    match &mut scene.study {
+        Study::Trajectory { report_times, .. } | Study::Turnaround { report_times, .. } => report_times.clear(),
+        _ => {}
+    }
+    if let Some(v) = env_f("PROBE_HZ") {
+        scene.engine.step_hz = v;
+    }
+    if let Some(v) = env_f("PROBE_SUB") {
+        scene.engine.substeps = v as usize;
+    }
+    if let Some(v) = env_f("PROBE_PGS") {
+        scene.engine.pgs_iterations = v as usize;
+    }
+    if let Some(v) = env_f("PROBE_WARM") {
+        scene.engine.warmstart_joints = v != 0.0;
+    }
+    if let Some(v) = env_f("PROBE_MAXPGS") {
+        scene.engine.max_pgs_iterations = v as usize;
+    }
+    if let Some(v) = env_f("PROBE_TARGET") {
+        scene.engine.residual_target = v;
+    }
+    scene.engine.joint_tolerance = env_f("PROBE_JTOL").unwrap_or(f64::INFINITY);
+    scene.engine.path_tolerance = env_f("PROBE_PTOL").unwrap_or(f64::INFINITY);
+    let analytic = run_analytic(&scene).expect("analytic");
+    let start = Instant::now();
+    let (engine, fig) = run_engine(&scene).expect("engine");
+    let wall = start.elapsed().as_secs_f64();
+    let c = compare_states(&analytic.states, &engine.states);
+    println!("{:?}", fig.sweeps);
+    let worst = c
+        .rows
+        .iter()
+        .max_by(|a, b| a.position_error.total_cmp(&b.position_error))
+        .copied();
+    let worst_v = c
+        .rows
+        .iter()
+        .max_by(|a, b| a.speed_error.abs().total_cmp(&b.speed_error.abs()))
+        .copied();
+    println!(
+        "{name} {t0}..{t1} {:?}: pos {:.3e} m at {:?}; speed {:.3e} m/s at {:?}; joint {:.2e} path {:.2e}; {wall:.2} s wall",
+        scene.engine, c.max_position_error, worst.map(|r| (r.t, r.handle)), c.max_speed_error,
+        worst_v.map(|r| (r.t, r.handle)), fig.max_joint_error, fig.max_path_error
+    );
+    if let Some(td) = env_f("PROBE_DUMP_T") {
+        for r in c.rows.iter().filter(|r| (r.t - td).abs() < 1e-9) {
+            let a = analytic.states.iter().find(|s| (s.t - td).abs() < 1e-9).expect("state");
+            let e = engine.states.iter().find(|s| (s.t - td).abs() < 1e-9).expect("state");
+            let d = e.position[r.handle] - a.position[r.handle];
+            let along = d.dot(&a.tangent[r.handle]);
+            println!(
+                "h {:3} s {:9.4} v_a {:.6} v_e {:.6} err {:.3e} along {:+.3e} normal {:+.3e} kappa {:.4}",
+                r.handle,
+                a.s[r.handle],
+                a.speed[r.handle],
+                e.speed[r.handle],
+                r.position_error,
+                along,
+                (d.norm_squared() - along * along).max(0.0).sqrt(),
+                scene.path.curvature(a.s[r.handle])
+            );
+        }
+    }
+    if std::env::var("PROBE_PER_TIME").is_ok() {
+        for (t, p, v) in &c.per_time {
+            let h = c
+                .rows
+                .iter()
+                .filter(|r| r.t == *t)
+                .max_by(|a, b| a.position_error.total_cmp(&b.position_error))
+                .map(|r| r.handle);
+            println!("t {t:8.3}  pos {p:.3e} at {h:?}  speed {v:.3e}");
+        }
+    }
+}
+
+/// Does rapier 0.36 use joint warm starting at all? A chain of 20 boxes
+/// hanging from a fixed body under gravity, stepped with
+/// `warmstart_coefficient` 1 and 0: if joint impulses were carried between
+/// steps and substeps, the two runs would differ.
+#[test]
+#[ignore = "measurement"]
+fn rapier_joint_warm_start_changes_a_hanging_chain() {
+    use rapier2d_f64::prelude::*;
+    let run = |coeff: f64, warm: bool| {
+        let mut w = PhysicsWorld::new();
+        w.gravity = Vector::new(0.0, -9.81);
+        w.integration_parameters.warmstart_joints = warm;
+        w.integration_parameters.warmstart_coefficient = coeff;
+        let ground = w.insert_body(RigidBodyBuilder::fixed());
+        let mut prev = ground;
+        for k in 0..20 {
+            let (b, _) = w.insert(
+                RigidBodyBuilder::dynamic().translation(Vector::new(k as f64 + 0.5, 0.0)),
+                ColliderBuilder::cuboid(0.5, 0.05).density(1.0),
+            );
+            let anchor1 = if k == 0 { Vector::ZERO } else { Vector::new(0.5, 0.0) };
+            w.impulse_joints.insert(
+                prev,
+                b,
+                RevoluteJointBuilder::new()
+                    .local_anchor1(anchor1)
+                    .local_anchor2(Vector::new(-0.5, 0.0))
+                    .contacts_enabled(false),
+                true,
+            );
+            prev = b;
+        }
+        for _ in 0..200 {
+            w.step();
+        }
+        w.bodies[prev].translation()
+    };
+    println!("warm 1: {:?}", run(1.0, true));
+    println!("warm 0: {:?}", run(0.0, true));
+    println!("off   : {:?}", run(1.0, false));
+}
