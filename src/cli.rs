@@ -149,6 +149,15 @@ fn spinner(message: &str, quiet: bool) -> indicatif::ProgressBar {
     bar
 }
 
+/// A figure of a report by its key (`null` when the report has none).
+fn figure(report: &crate::output::Report, key: &str) -> serde_json::Value {
+    report
+        .figures
+        .iter()
+        .find(|(k, _)| k == key)
+        .map_or(serde_json::Value::Null, |(_, v)| v.clone())
+}
+
 /// Runs the engine model on `scene` with a progress bar over its time span
 /// (a spinner while a contact search runs).
 fn engine_with_bar(
@@ -266,6 +275,10 @@ pub fn run() -> anyhow::Result<()> {
                 "max_path_error": figures.max_path_error,
                 "engine_steps": figures.steps,
                 "engine_step_hz": scene.engine.step_hz,
+                "analytic_max_head_speed": figure(&analytic, "max_head_speed"),
+                "engine_max_head_speed": figure(&engine, "max_head_speed"),
+                "engine_peak_speed_ratio": figure(&engine, "peak_speed_ratio"),
+                "engine_peak_handle": figure(&engine, "peak_handle"),
                 "analytic_collision_time": analytic.contact.as_ref().map(|c| c.time),
                 "engine_collision_time": engine.contact.as_ref().map(|c| c.time),
                 "analytic_colliding_boards": analytic.contact.as_ref().map(|c| [c.boards.0, c.boards.1]),
@@ -294,7 +307,7 @@ pub fn run() -> anyhow::Result<()> {
                     w.handle,
                     w.s,
                     w.curvature,
-                    if w.curvature_jump_nearby > 1e-9 {
+                    if w.curvature_jump_nearby > 1e-3 {
                         format!(", a jump of {:.4} 1/m within 1.65 m", w.curvature_jump_nearby)
                     } else {
                         String::new()

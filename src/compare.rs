@@ -56,9 +56,10 @@ pub struct ErrorSite {
     pub s: Meter,
     /// Signed curvature of the path there (1/m; 0 on a line).
     pub curvature: PerMeter,
-    /// Largest |curvature change| (1/m) within one handle spacing of board
-    /// length (±1.65 m of arc) around the handle: non-zero near a joint of
-    /// two pieces, where the curvature jumps.
+    /// Largest |curvature change| (1/m) between path samples 5 cm apart
+    /// within ±1.65 m of arc (one board's handle spacing) around the handle:
+    /// the size of a curvature jump near a joint of two pieces, about
+    /// 0.05 m·|dκ/ds| on a smooth stretch.
     pub curvature_jump_nearby: PerMeter,
 }
 
@@ -69,11 +70,11 @@ pub fn locate(path: &dyn Path, analytic: &[ChainState], row: &ComparisonRow, err
     let s = *st.s.get(row.handle)?;
     let k = path.curvature(s);
     let (lo, hi) = path.s_range();
-    // Sample the curvature at 5 cm steps over ±1.65 m and keep the largest jump from k.
-    let jump = (-33..=33)
-        .map(|j| (s + 0.05 * f64::from(j)).clamp(lo, hi))
-        .map(|x| (path.curvature(x) - k).abs())
-        .fold(0.0, f64::max);
+    // Sample the curvature at 5 cm steps over ±1.65 m; keep the largest step between neighbours.
+    let ks: Vec<f64> = (-33..=33)
+        .map(|j| path.curvature((s + 0.05 * f64::from(j)).clamp(lo, hi)))
+        .collect();
+    let jump = ks.windows(2).map(|w| (w[1] - w[0]).abs()).fold(0.0, f64::max);
     Some(ErrorSite {
         t: row.t,
         handle: row.handle,

@@ -301,11 +301,57 @@ pub fn run_engine_with_progress(scene: &Scene, progress: &dyn Fn(f64)) -> Result
         figures.sweeps.total_sweeps += s.total_sweeps;
     };
     match &scene.study {
-        Study::MinPitch { .. } | Study::MaxHeadSpeed { .. } => {
+        Study::MinPitch { .. } => {
             return Err(scene.error(
                 "study",
-                "the engine model runs Trajectory, FirstContact and Turnaround studies; run this one analytically",
+                "the engine model runs Trajectory, FirstContact, Turnaround and MaxHeadSpeed studies; run this one analytically",
             ));
+        }
+        Study::MaxHeadSpeed { options } => {
+            // The passage (until the tail clears the S-curve) and the analytic
+            // figure beside the engine's; the engine runs at unit head speed.
+            let sc = scene
+                .scurve
+                .as_ref()
+                .ok_or_else(|| scene.error("path", "the MaxHeadSpeed study needs a Turnaround path"))?;
+            let path = sc.path().map_err(|e| scene.error("path", e))?;
+            let r = max_head_speed(&path, sc.length(), &scene.dragon, options).map_err(|e| study_error(scene, e))?;
+            let steps = (r.t_end - options.t_start) * scene.engine.step_hz;
+            if steps.is_nan() || steps > MAX_ENGINE_STEPS {
+                return Err(scene.error(
+                    "engine.step_hz",
+                    format!(
+                        "the passage of {} s is {steps:.3e} engine steps; at most {MAX_ENGINE_STEPS:e}",
+                        r.t_end
+                    ),
+                ));
+            }
+            let head = HeadMotion::new(
+                scene.path.as_ref(),
+                scene.head_q0,
+                1.0,
+                scene.integrator,
+                options.t_start,
+                r.t_end,
+            );
+            let mut engine = EngineModel::new(scene.path.as_ref(), &scene.dragon, head, scene.engine, options.t_start)
+                .map_err(|e| engine_error(scene, e))?;
+            let peak = engine
+                .speed_ratio_peak(r.t_end, options.speed_limit)
+                .map_err(|e| engine_error(scene, e))?;
+            note(&engine);
+            report
+                .figures
+                .push(("max_head_speed".into(), json!(peak.max_head_speed)));
+            report.figures.push(("peak_speed_ratio".into(), json!(peak.ratio)));
+            report.figures.push(("peak_handle".into(), json!(peak.handle)));
+            report
+                .figures
+                .push(("peak_time_at_unit_speed".into(), json!(peak.time)));
+            report
+                .figures
+                .push(("analytic_max_head_speed".into(), json!(r.max_head_speed)));
+            report.figures.push(("speed_limit".into(), json!(options.speed_limit)));
         }
         Study::Trajectory { report_times, .. } | Study::Turnaround { report_times, .. } => {
             if scene.study.refuses_start_overlap() {

@@ -15,6 +15,7 @@ mod health;
 mod model;
 mod projection;
 mod settings;
+mod speed_ratio;
 mod world;
 
 pub use self::adaptive::SweepStats;
@@ -22,3 +23,4 @@ pub use self::contacts::EngineContact;
 pub use self::error::EngineError;
 pub use self::model::EngineModel;
 pub use self::settings::EngineSettings;
+pub use self::speed_ratio::SpeedRatioPeak;

@@ -129,6 +129,10 @@ impl<'a> EngineModel<'a> {
     pub fn max_path_distance(&self) -> Meter {
         self.worst.max_path_distance
     }
+    /// The head's speed along the path (m/s).
+    pub fn head_speed(&self) -> f64 {
+        self.head.speed()
+    }
     /// How the error control used rapier's Gauss–Seidel sweeps so far.
     pub fn sweep_stats(&self) -> SweepStats {
         self.sweeps.stats
