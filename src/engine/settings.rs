@@ -1,21 +1,36 @@
 //! `EngineSettings`: the knobs of the engine model as a plain `Default`
 //! struct, deserialisable from a scene file (unknown fields are rejected).
 //!
-//! Defaults were chosen from measurements on question 1 (223 boards, head at
-//! 1 m/s, error = largest handle distance from the analytic model over every
-//! whole second):
+//! Step rate and substeps were chosen from measurements on question 1 (223
+//! boards, head at 1 m/s, one Gauss–Seidel sweep, error = largest handle
+//! distance from the analytic model over every whole second):
 //!
 //! | step (Hz) | substeps | span (s) | max position error (m) | CPU (s) |
 //! |---|---|---|---|---|
 //! | 60  | 4 | 300 | 2.3e-5 | 3.6 |
-//! | 120 | 4 | 300 | 4.3e-6 | 7.3 |
+//! | 120 | 4 | 300 | 4.3e-6 | 6.1 |
 //! | 240 | 4 | 300 | 1.9e-6 | 14.1 |
 //! | 480 | 4 | 300 | 5.7e-7 | 26.3 |
 //! | 120 | 1 / 2 / 8 | 20 | 5.5e-4 / 1.2e-4 / 2.4e-5 | |
 //! | 240 | 1 | 20 | 1.5e-4 | |
 //!
-//! Four substeps is the sweet spot at every rate tried: fewer leave the
-//! joint rows unconverged, more (at the same step) were measured worse.
+//! Four substeps is the sweet spot on the smooth spiral, where more solver
+//! work (substeps or sweeps) was measured worse. Off it the error follows the
+//! sweeps, not the step: question 4 from −5 to 20 s at 120 Hz × 4 substeps
+//! (wall time on the loaded machine) and the serpentine's first 30 s:
+//!
+//! | scene | step (Hz) | sweeps per substep | max position error (m) | wall (s) |
+//! |---|---|---|---|---|
+//! | question 4 | 120 | 1 / 8 / 32 / 128 | 1.44e-1 / 3.64e-2 / 2.71e-3 / 7.05e-4 | 0.57 / 1.08 / 1.82 / 6.13 |
+//! | question 4 | 240 | 16 | 4.61e-3 | 3.21 |
+//! | question 4 | 120 | error control (1–32) | 2.71e-3 (−3 to 16 s) | 2.9 |
+//! | serpentine | 120 | 1 / 8 | 1.43e-2 / 6.8e-4 | 1.3 / 2.2 |
+//! | serpentine | 120 | error control (1–32) | 2.5e-4 | 2.7 (CPU) |
+//!
+//! Hence the sweeps come from an error control (`adaptive.rs`), with its
+//! residual target of 1e-6 m: at 1e-5 m question 1 is the same, but the
+//! figure of eight's first 30 s gave 3.2e-4 m (1.6e-4 m at 1e-6 m), the
+//! spline's 5.6e-4 m (1.4e-4 m) and the serpentine's 1.6e-3 m (2.5e-4 m).
 
 use crate::units::Meter;
 use serde::Deserialize;
