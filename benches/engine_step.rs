@@ -3,7 +3,8 @@
 //! runs the speed goals name: the 300 s of question 1 (goal ≤ 5 s) and the
 //! 200 s of question 4 (goal ≤ 10 s), both at the default settings.
 //!
-//! The step bench rebuilds its model (untimed) every 60 s of simulated time:
+//! The step bench times 600 steps (5 s of simulated time) on a model built
+//! afresh, untimed, for each iteration, and reports the time per step:
 //! stepped on for ever, the head would reach the spiral's centre (at 60 Hz
 //! after about 442 s) and the model would stop.
 
@@ -13,18 +14,22 @@ use benchdragon::engine::{EngineModel, EngineSettings};
 use benchdragon::path::Spiral;
 use benchdragon::run::run_engine;
 use benchdragon::scene::load_scene;
-use criterion::{criterion_group, criterion_main, Criterion};
-use std::time::{Duration, Instant};
+use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
+use std::time::Duration;
 
 /// The binary's allocator (see `Cargo.toml`), so that the benches time what `run` does.
 #[global_allocator]
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
+/// Steps per timed iteration: 5 s of simulated time at 120 Hz.
+const STEPS: u64 = 600;
 
 fn engine_step(c: &mut Criterion) {
     let path = Spiral::coil_in(0.55);
     let dragon = DragonSpec::contest();
     let q0 = path.q_of_theta(32.0 * std::f64::consts::PI);
     let mut group = c.benchmark_group("engine_step");
+    group.throughput(Throughput::Elements(STEPS));
     for (name, settings) in [("default", EngineSettings::default()), ("fast", EngineSettings::fast())] {
         let build = || {
             let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, 400.0);
@@ -34,20 +39,18 @@ fn engine_step(c: &mut Criterion) {
             eprintln!("engine model could not be built for {name}: {e}");
             continue;
         }
+        // Each iteration: a fresh model (built untimed), then STEPS steps.
         group.bench_function(name, |b| {
-            b.iter_custom(|iters| {
-                let mut model = build().expect("engine model");
-                let mut total = Duration::ZERO;
-                for _ in 0..iters {
-                    if model.time() > 60.0 {
-                        model = build().expect("engine model");
+            b.iter_batched(
+                || build().expect("engine model"),
+                |mut model| {
+                    for _ in 0..STEPS {
+                        model.step().expect("engine step");
                     }
-                    let start = Instant::now();
-                    model.step().expect("engine step");
-                    total += start.elapsed();
-                }
-                total
-            })
+                    model
+                },
+                BatchSize::PerIteration,
+            )
         });
     }
     group.finish();

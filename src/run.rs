@@ -117,12 +117,7 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
             report.extra_files.push(("scan.csv".into(), csv.into_bytes()));
         }
         Study::MaxHeadSpeed { options } => {
-            let sc = scene
-                .scurve
-                .as_ref()
-                .ok_or_else(|| scene.error("path", "the MaxHeadSpeed study needs a Turnaround path"))?;
-            let path = sc.path().map_err(|e| scene.error("path", e))?;
-            let r = max_head_speed(&path, sc.length(), &scene.dragon, options).map_err(|e| study_error(scene, e))?;
+            let r = speed_limit_study(scene, options)?;
             scurve_figures(scene, &mut report);
             report.figures.push(("max_head_speed".into(), json!(r.max_head_speed)));
             report.figures.push(("peak_time".into(), json!(r.peak_time)));
@@ -247,6 +242,19 @@ pub fn check_chain(scene: &Scene, st: &ChainState) -> Result<(), SceneError> {
     Ok(())
 }
 
+/// The analytic speed-limit study of a `MaxHeadSpeed` scene (its S-curve path).
+fn speed_limit_study(
+    scene: &Scene,
+    options: &crate::studies::SpeedLimitOptions,
+) -> Result<crate::studies::SpeedLimitResult, SceneError> {
+    let sc = scene
+        .scurve
+        .as_ref()
+        .ok_or_else(|| scene.error("path", "the MaxHeadSpeed study needs a Turnaround path"))?;
+    let path = sc.path().map_err(|e| scene.error("path", e))?;
+    max_head_speed(&path, sc.length(), &scene.dragon, options).map_err(|e| study_error(scene, e))
+}
+
 /// Figures of an engine run beyond its states.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct EngineFigures {
@@ -310,12 +318,7 @@ pub fn run_engine_with_progress(scene: &Scene, progress: &dyn Fn(f64)) -> Result
         Study::MaxHeadSpeed { options } => {
             // The passage (until the tail clears the S-curve) and the analytic
             // figure beside the engine's; the engine runs at unit head speed.
-            let sc = scene
-                .scurve
-                .as_ref()
-                .ok_or_else(|| scene.error("path", "the MaxHeadSpeed study needs a Turnaround path"))?;
-            let path = sc.path().map_err(|e| scene.error("path", e))?;
-            let r = max_head_speed(&path, sc.length(), &scene.dragon, options).map_err(|e| study_error(scene, e))?;
+            let r = speed_limit_study(scene, options)?;
             let steps = (r.t_end - options.t_start) * scene.engine.step_hz;
             if steps.is_nan() || steps > MAX_ENGINE_STEPS {
                 return Err(scene.error(

@@ -27,6 +27,20 @@ pub struct SpeedRatioPeak {
     pub max_head_speed: MeterPerSecond,
 }
 
+impl SpeedRatioPeak {
+    /// Keeps the ratio `r` of handle `i` at time `t` (s) if it is the largest yet.
+    fn consider(&mut self, r: f64, i: usize, t: Second) {
+        if r > self.ratio {
+            *self = Self {
+                ratio: r,
+                handle: i,
+                time: t,
+                max_head_speed: 0.0,
+            };
+        }
+    }
+}
+
 impl EngineModel<'_> {
     /// Steps at the nominal length until `t_end` (s), watching every
     /// handle's speed; returns the largest ratio to the head speed and the
@@ -59,25 +73,11 @@ impl EngineModel<'_> {
                 let (_, v) = self.cw.handle_motion(i);
                 let r = v.norm() / head_speed;
                 let [(t0, r0), (t1, r1)] = *hist;
-                if r > best.ratio {
-                    best = SpeedRatioPeak {
-                        ratio: r,
-                        handle: i,
-                        time: t,
-                        max_head_speed: 0.0,
-                    };
-                }
+                best.consider(r, i, t);
                 // A local maximum at the middle sample: refine by the parabola.
                 if r1 >= r0 && r1 >= r && r1 > 0.0 {
                     if let Some((tp, rp)) = parabola_peak((t0, r0), (t1, r1), (t, r)) {
-                        if rp > best.ratio {
-                            best = SpeedRatioPeak {
-                                ratio: rp,
-                                handle: i,
-                                time: tp,
-                                max_head_speed: 0.0,
-                            };
-                        }
+                        best.consider(rp, i, tp);
                     }
                 }
                 *hist = [(t1, r1), (t, r)];
@@ -97,7 +97,7 @@ fn parabola_peak(a: (f64, f64), b: (f64, f64), c: (f64, f64)) -> Option<(f64, f6
     }
     let (d1, d2) = ((b.1 - a.1) / h1, (c.1 - b.1) / h2);
     let curvature = (d2 - d1) / (0.5 * (h1 + h2));
-    if !(curvature < 0.0) {
+    if curvature.is_nan() || curvature >= 0.0 {
         return None;
     }
     // Slope at b from the parabola, then the vertex.
