@@ -275,6 +275,13 @@ pub fn run() -> anyhow::Result<()> {
                 "max_path_error": figures.max_path_error,
                 "engine_steps": figures.steps,
                 "engine_step_hz": scene.engine.step_hz,
+                "analytic_min_pitch": figure(&analytic, "min_pitch"),
+                "engine_min_pitch_check": {
+                    "confirms": figure(&engine, "engine_confirms"),
+                    "margin": figure(&engine, "engine_margin"),
+                    "above": figure(&engine, "engine_above"),
+                    "below": figure(&engine, "engine_below"),
+                },
                 "analytic_max_head_speed": figure(&analytic, "max_head_speed"),
                 "engine_max_head_speed": figure(&engine, "max_head_speed"),
                 "engine_peak_speed_ratio": figure(&engine, "peak_speed_ratio"),

@@ -242,6 +242,14 @@ pub fn check_chain(scene: &Scene, st: &ChainState) -> Result<(), SceneError> {
     Ok(())
 }
 
+/// Margin (m of pitch) around the analytic minimum pitch at which the engine
+/// checks question 3: about the engine's accuracy on the coil-in spiral
+/// (`tests/engine_min_pitch.rs`).
+const MIN_PITCH_MARGIN: f64 = 1e-5;
+/// Time (s) before the head reaches the circle from which the engine
+/// searches for contacts (the critical one comes 4.6 s before).
+const MIN_PITCH_LEAD: f64 = 20.0;
+
 /// The analytic speed-limit study of a `MaxHeadSpeed` scene (its S-curve path).
 fn speed_limit_study(
     scene: &Scene,
@@ -309,10 +317,39 @@ pub fn run_engine_with_progress(scene: &Scene, progress: &dyn Fn(f64)) -> Result
         figures.sweeps.total_sweeps += s.total_sweeps;
     };
     match &scene.study {
-        Study::MinPitch { .. } => {
-            return Err(scene.error(
-                "study",
-                "the engine model runs Trajectory, FirstContact, Turnaround and MaxHeadSpeed studies; run this one analytically",
+        Study::MinPitch { options } => {
+            // The engine checks the analytic answer: no contact at p_min + margin,
+            // a contact before the circle at p_min − margin.
+            let r = min_pitch(&scene.dragon, options).map_err(|e| study_error(scene, e))?;
+            let check = |pitch| {
+                crate::engine::check_pitch(
+                    &scene.dragon,
+                    pitch,
+                    options.start_theta,
+                    options.circle_radius,
+                    scene.head_speed,
+                    scene.engine,
+                    MIN_PITCH_LEAD,
+                )
+                .map_err(|e| engine_error(scene, e))
+            };
+            let above = check(r.min_pitch + MIN_PITCH_MARGIN)?;
+            let below = check(r.min_pitch - MIN_PITCH_MARGIN)?;
+            let verdict = |c: &crate::engine::PitchCheck| {
+                json!({
+                    "pitch": c.pitch,
+                    "t_circle": c.t_circle,
+                    "contact_time": c.contact.map(|k| k.time),
+                    "contact_boards": c.contact.map(|k| [k.boards.0 + 1, k.boards.1 + 1]),
+                })
+            };
+            report.figures.push(("min_pitch".into(), json!(r.min_pitch)));
+            report.figures.push(("engine_margin".into(), json!(MIN_PITCH_MARGIN)));
+            report.figures.push(("engine_above".into(), verdict(&above)));
+            report.figures.push(("engine_below".into(), verdict(&below)));
+            report.figures.push((
+                "engine_confirms".into(),
+                json!(above.contact.is_none() && below.contact.is_some_and(|c| c.time < below.t_circle)),
             ));
         }
         Study::MaxHeadSpeed { options } => {
