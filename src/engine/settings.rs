@@ -49,7 +49,9 @@ pub struct EngineSettings {
     /// (default: `true`). Off, only the head is driven and the chain drifts.
     pub path_correction: bool,
     /// Whether rapier warm-starts joint impulses from the previous step
-    /// (default: `true`; measured to make no difference to question 1).
+    /// (default: `true`; in rapier 0.36 it changes nothing, because each
+    /// joint's warm impulse is applied right before that joint is solved,
+    /// which undoes it: see `adaptive.rs`).
     pub warmstart_joints: bool,
     /// Fewest Gauss–Seidel sweeps per substep (rapier's
     /// `num_internal_pgs_iterations`), where every step starts (default: `1`).
@@ -76,8 +78,9 @@ impl Default for EngineSettings {
 }
 
 impl EngineSettings {
-    /// The default: 120 Hz, 4 substeps; 4.3e-6 m against the analytic model
-    /// over the 300 s of question 1, about 200 µs of CPU per step.
+    /// The default: 120 Hz, 4 substeps, 1 to 32 sweeps by the error control;
+    /// 4.3e-6 m against the analytic model over the 300 s of question 1
+    /// (one sweep throughout), about 170 µs of CPU per step there.
     pub fn accurate() -> Self {
         Self {
             step_hz: 120.0,
