@@ -1,36 +1,82 @@
-//! One step of the engine model with the contest's 223-board dragon on the
-//! question 1 spiral, at the default and the fast settings.
+//! The engine model's cost: one step of the contest's 223-board dragon on
+//! the question 1 spiral (default and fast settings), and the whole engine
+//! runs the speed goals name: the 300 s of question 1 (goal ≤ 5 s) and the
+//! 200 s of question 4 (goal ≤ 10 s), both at the default settings.
 //!
-//! Each iteration is one `EngineModel::step()`: head drive, path-joint
-//! re-anchoring, rapier's step and the health checks. The model is built
-//! once per settings (at t = 0 s) and stepped on; the benchmark stays well
-//! inside the 300 s the question covers.
+//! The step bench times 600 steps (5 s of simulated time) on a model built
+//! afresh, untimed, for each iteration, and reports the time per step:
+//! stepped on for ever, the head would reach the spiral's centre (at 60 Hz
+//! after about 442 s) and the model would stop.
 
 use benchdragon::analytic::{HeadIntegrator, HeadMotion};
 use benchdragon::dragon::DragonSpec;
 use benchdragon::engine::{EngineModel, EngineSettings};
 use benchdragon::path::Spiral;
-use criterion::{criterion_group, criterion_main, Criterion};
+use benchdragon::run::run_engine;
+use benchdragon::scene::load_scene;
+use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
+use std::time::Duration;
 
 /// The binary's allocator (see `Cargo.toml`), so that the benches time what `run` does.
 #[global_allocator]
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
+/// Steps per timed iteration: 5 s of simulated time at 120 Hz.
+const STEPS: u64 = 600;
 
 fn engine_step(c: &mut Criterion) {
     let path = Spiral::coil_in(0.55);
     let dragon = DragonSpec::contest();
     let q0 = path.q_of_theta(32.0 * std::f64::consts::PI);
     let mut group = c.benchmark_group("engine_step");
+    group.throughput(Throughput::Elements(STEPS));
     for (name, settings) in [("default", EngineSettings::default()), ("fast", EngineSettings::fast())] {
-        let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, 400.0);
-        let Ok(mut model) = EngineModel::new(&path, &dragon, head, settings, 0.0) else {
-            eprintln!("engine model could not be built for {name}");
-            continue;
+        let build = || {
+            let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, 400.0);
+            EngineModel::new(&path, &dragon, head, settings, 0.0)
         };
+        if let Err(e) = build() {
+            eprintln!("engine model could not be built for {name}: {e}");
+            continue;
+        }
+        // Each iteration: a fresh model (built untimed), then STEPS steps.
+        group.bench_function(name, |b| {
+            b.iter_batched(
+                || build().expect("engine model"),
+                |mut model| {
+                    for _ in 0..STEPS {
+                        model.step().expect("engine step");
+                    }
+                    model
+                },
+                BatchSize::PerIteration,
+            )
+        });
+    }
+    group.finish();
+}
+
+/// One whole engine run of a scene in `scenes/` at its default settings.
+fn engine_runs(c: &mut Criterion) {
+    let mut group = c.benchmark_group("engine_run");
+    group.sample_size(10).measurement_time(Duration::from_secs(60));
+    for (name, stem) in [("q1_300s", "q1_coil_in"), ("q4_200s", "q4_turnaround")] {
+        let file = format!("{}/scenes/{stem}.ron", env!("CARGO_MANIFEST_DIR"));
+        let mut scene = match load_scene(std::path::Path::new(&file)) {
+            Ok(s) => s,
+            Err(e) => {
+                eprintln!("{stem}: {e}");
+                continue;
+            }
+        };
+        // The trajectory only: question 4's shortening study is analytic.
+        if let benchdragon::scene::Study::Turnaround { report_times, .. } = &mut scene.study {
+            report_times.clear();
+        }
         group.bench_function(name, |b| {
             b.iter(|| {
-                if let Err(e) = model.step() {
-                    panic!("engine step failed: {e}");
+                if let Err(e) = run_engine(&scene) {
+                    panic!("{stem}: {e}");
                 }
             })
         });
@@ -38,5 +84,5 @@ fn engine_step(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, engine_step);
+criterion_group!(benches, engine_step, engine_runs);
 criterion_main!(benches);

@@ -2,7 +2,7 @@
 //! Nothing is written unless every scene ran.
 
 use crate::analytic::{AnalyticModel, HeadMotion};
-use crate::compare::{compare_states, comparison_csv};
+use crate::compare::{compare_states, comparison_csv, locate};
 use crate::numeric::{readable, readable_numbers};
 use crate::output::{
     animation_html, check_name, check_out_folder, dragon_picture, error_plot, file_target, human_summary,
@@ -150,6 +150,15 @@ fn spinner(message: &str, quiet: bool) -> indicatif::ProgressBar {
     bar
 }
 
+/// A figure of a report by its key (`null` when the report has none).
+fn figure(report: &crate::output::Report, key: &str) -> serde_json::Value {
+    report
+        .figures
+        .iter()
+        .find(|(k, _)| k == key)
+        .map_or(serde_json::Value::Null, |(_, v)| v.clone())
+}
+
 /// Runs the engine model on `scene` with a progress bar over its time span
 /// (a spinner while a contact search runs).
 fn engine_with_bar(
@@ -287,6 +296,9 @@ pub fn run() -> anyhow::Result<()> {
                 .collect();
             let (a, e): (Vec<_>, Vec<_>) = common.into_iter().unzip();
             let c = compare_states(&a, &e);
+            let path = scene.path.as_ref();
+            let worst_position = c.worst_position.and_then(|r| locate(path, &a, &r, r.position_error));
+            let worst_speed = c.worst_speed.and_then(|r| locate(path, &a, &r, r.speed_error.abs()));
             let summary = serde_json::json!({
                 "scene": scene.stem,
                 "study": scene.study.kind(),
@@ -294,10 +306,28 @@ pub fn run() -> anyhow::Result<()> {
                 "max_position_error": c.max_position_error,
                 "rms_position_error": c.rms_position_error,
                 "max_speed_error": c.max_speed_error,
+                "max_position_error_at": worst_position,
+                "max_speed_error_at": worst_speed,
+                "engine_sweeps": {
+                    "raised_steps": figures.sweeps.raised_steps,
+                    "raises": figures.sweeps.raises,
+                    "max_per_substep": figures.sweeps.max_used,
+                },
                 "max_joint_error": figures.max_joint_error,
                 "max_path_error": figures.max_path_error,
                 "engine_steps": figures.steps,
                 "engine_step_hz": scene.engine.step_hz,
+                "analytic_min_pitch": figure(&analytic, "min_pitch"),
+                "engine_min_pitch_check": {
+                    "confirms": figure(&engine, "engine_confirms"),
+                    "margin": figure(&engine, "engine_margin"),
+                    "above": figure(&engine, "engine_above"),
+                    "below": figure(&engine, "engine_below"),
+                },
+                "analytic_max_head_speed": figure(&analytic, "max_head_speed"),
+                "engine_max_head_speed": figure(&engine, "max_head_speed"),
+                "engine_peak_speed_ratio": figure(&engine, "peak_speed_ratio"),
+                "engine_peak_handle": figure(&engine, "peak_handle"),
                 "analytic_collision_time": analytic.contact.as_ref().map(|c| c.time),
                 "engine_collision_time": engine.contact.as_ref().map(|c| c.time),
                 "analytic_colliding_boards": analytic.contact.as_ref().map(|c| [c.boards.0, c.boards.1]),
@@ -319,8 +349,22 @@ pub fn run() -> anyhow::Result<()> {
             bytes.push(b'\n');
             files.push(("summary.json".to_string(), bytes));
             let dir = write_report(&out, &name, &files).context("writing the output")?;
+            let at = worst_position.map_or(String::new(), |w| {
+                format!(
+                    " at t = {} s, handle {}, s = {:.3} m (curvature {:.4} 1/m{})",
+                    w.t,
+                    w.handle,
+                    w.s,
+                    w.curvature,
+                    if w.curvature_jump_nearby > 1e-3 {
+                        format!(", a jump of {:.4} 1/m within 1.65 m", w.curvature_jump_nearby)
+                    } else {
+                        String::new()
+                    }
+                )
+            });
             eprintln!(
-                "{}: engine vs analytic over {} samples: max position error {:.3e} m (rms {:.3e} m), \
+                "{}: engine vs analytic over {} samples: max position error {:.3e} m{at} (rms {:.3e} m), \
                  max speed error {:.3e} m/s, max joint error {:.3e} m; written to {}",
                 scene.stem,
                 c.per_time.len(),

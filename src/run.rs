@@ -124,12 +124,7 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
             report.study_plot = Some(pictures::min_pitch_plot(scene, options, &r)?);
         }
         Study::MaxHeadSpeed { options } => {
-            let sc = scene
-                .scurve
-                .as_ref()
-                .ok_or_else(|| scene.error("path", "the MaxHeadSpeed study needs a Turnaround path"))?;
-            let path = sc.path().map_err(|e| scene.error("path", e))?;
-            let r = max_head_speed(&path, sc.length(), &scene.dragon, options).map_err(|e| study_error(scene, e))?;
+            let (path, r) = speed_limit_study(scene, options)?;
             scurve_figures(scene, &mut report);
             report.figures.push(("max_head_speed".into(), json!(r.max_head_speed)));
             report.figures.push(("peak_time".into(), json!(r.peak_time)));
@@ -331,6 +326,28 @@ pub fn check_chain(scene: &Scene, st: &ChainState) -> Result<(), SceneError> {
     Ok(())
 }
 
+/// Margin (m of pitch) around the analytic minimum pitch at which the engine
+/// checks question 3: about the engine's accuracy on the coil-in spiral
+/// (`tests/engine_min_pitch.rs`).
+const MIN_PITCH_MARGIN: f64 = 1e-5;
+/// Time (s) before the head reaches the circle from which the engine
+/// searches for contacts (the critical one comes 4.6 s before).
+const MIN_PITCH_LEAD: f64 = 20.0;
+
+/// The analytic speed-limit study of a `MaxHeadSpeed` scene (its S-curve path).
+fn speed_limit_study(
+    scene: &Scene,
+    options: &crate::studies::SpeedLimitOptions,
+) -> Result<(crate::path::CompositePath, crate::studies::SpeedLimitResult), SceneError> {
+    let sc = scene
+        .scurve
+        .as_ref()
+        .ok_or_else(|| scene.error("path", "the MaxHeadSpeed study needs a Turnaround path"))?;
+    let path = sc.path().map_err(|e| scene.error("path", e))?;
+    let r = max_head_speed(&path, sc.length(), &scene.dragon, options).map_err(|e| study_error(scene, e))?;
+    Ok((path, r))
+}
+
 /// Figures of an engine run beyond its states.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct EngineFigures {
@@ -340,6 +357,8 @@ pub struct EngineFigures {
     pub max_path_error: f64,
     /// Engine steps taken.
     pub steps: u64,
+    /// How the engine's error control used rapier's Gauss–Seidel sweeps.
+    pub sweeps: crate::engine::SweepStats,
 }
 
 /// Runs `scene` with the engine model on the scene's sample times (for a
@@ -365,13 +384,86 @@ pub fn run_engine_with_progress(scene: &Scene, progress: &dyn Fn(f64)) -> Result
         figures.max_joint_error = figures.max_joint_error.max(m.max_joint_gap());
         figures.max_path_error = figures.max_path_error.max(m.max_path_distance());
         figures.steps += m.steps();
+        let s = m.sweep_stats();
+        figures.sweeps.raised_steps += s.raised_steps;
+        figures.sweeps.raises += s.raises;
+        figures.sweeps.max_used = figures.sweeps.max_used.max(s.max_used);
+        figures.sweeps.total_sweeps += s.total_sweeps;
     };
     match &scene.study {
-        Study::MinPitch { .. } | Study::MaxHeadSpeed { .. } => {
-            return Err(scene.error(
-                "study",
-                "the engine model runs Trajectory, FirstContact and Turnaround studies; run this one analytically",
+        Study::MinPitch { options } => {
+            // The engine checks the analytic answer: no contact at p_min + margin,
+            // a contact before the circle at p_min − margin.
+            let r = min_pitch(&scene.dragon, options).map_err(|e| study_error(scene, e))?;
+            let check = |pitch| {
+                crate::engine::check_pitch(
+                    &scene.dragon,
+                    pitch,
+                    options.start_theta,
+                    options.circle_radius,
+                    scene.head_speed,
+                    scene.engine,
+                    MIN_PITCH_LEAD,
+                )
+                .map_err(|e| engine_error(scene, e))
+            };
+            let above = check(r.min_pitch + MIN_PITCH_MARGIN)?;
+            let below = check(r.min_pitch - MIN_PITCH_MARGIN)?;
+            let verdict = |c: &crate::engine::PitchCheck| {
+                json!({
+                    "pitch": c.pitch,
+                    "t_circle": c.t_circle,
+                    "contact_time": c.contact.map(|k| k.time),
+                    "contact_boards": c.contact.map(|k| [k.boards.0 + 1, k.boards.1 + 1]),
+                })
+            };
+            report.figures.push(("min_pitch".into(), json!(r.min_pitch)));
+            report.figures.push(("engine_margin".into(), json!(MIN_PITCH_MARGIN)));
+            report.figures.push(("engine_above".into(), verdict(&above)));
+            report.figures.push(("engine_below".into(), verdict(&below)));
+            report.figures.push((
+                "engine_confirms".into(),
+                json!(above.contact.is_none() && below.contact.is_some_and(|c| c.time < below.t_circle)),
             ));
+        }
+        Study::MaxHeadSpeed { options } => {
+            // The passage (until the tail clears the S-curve) and the analytic
+            // figure beside the engine's; the engine runs at unit head speed.
+            let (_, r) = speed_limit_study(scene, options)?;
+            // The passage's cost, bounded as every engine run's is.
+            engine_steps(
+                scene.engine.step_hz,
+                r.t_end - options.t_start,
+                1,
+                scene.dragon.board_count(),
+            )
+            .map_err(|(field, message)| scene.error(field, message))?;
+            let head = HeadMotion::new(
+                scene.path.as_ref(),
+                scene.head_q0,
+                1.0,
+                scene.integrator,
+                options.t_start,
+                r.t_end,
+            );
+            let mut engine = EngineModel::new(scene.path.as_ref(), &scene.dragon, head, scene.engine, options.t_start)
+                .map_err(|e| engine_error(scene, e))?;
+            let peak = engine
+                .speed_ratio_peak(r.t_end, options.speed_limit)
+                .map_err(|e| engine_error(scene, e))?;
+            note(&engine);
+            report
+                .figures
+                .push(("max_head_speed".into(), json!(peak.max_head_speed)));
+            report.figures.push(("peak_speed_ratio".into(), json!(peak.ratio)));
+            report.figures.push(("peak_handle".into(), json!(peak.handle)));
+            report
+                .figures
+                .push(("peak_time_at_unit_speed".into(), json!(peak.time)));
+            report
+                .figures
+                .push(("analytic_max_head_speed".into(), json!(r.max_head_speed)));
+            report.figures.push(("speed_limit".into(), json!(options.speed_limit)));
         }
         Study::Trajectory { report_times, .. } | Study::Turnaround { report_times, .. } => {
             let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head());
@@ -427,6 +519,15 @@ pub fn run_engine_with_progress(scene: &Scene, progress: &dyn Fn(f64)) -> Result
     report
         .figures
         .push(("engine_steps".into(), serde_json::json!(figures.steps)));
+    report.figures.push((
+        "engine_sweeps".into(),
+        serde_json::json!({
+            "raised_steps": figures.sweeps.raised_steps,
+            "raises": figures.sweeps.raises,
+            "max_per_substep": figures.sweeps.max_used,
+            "mean_per_substep": figures.sweeps.total_sweeps as f64 / figures.steps.max(1) as f64,
+        }),
+    ));
     Ok((report, figures))
 }
 

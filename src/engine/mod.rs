@@ -6,17 +6,23 @@
 //! This module is the only place in the crate that names rapier2d or glam
 //! types; `convert.rs` holds the one boundary between them and nalgebra.
 
+mod adaptive;
 mod contacts;
 mod convert;
 mod drive;
 mod error;
 mod health;
+mod min_pitch_check;
 mod model;
 mod projection;
 mod settings;
+mod speed_ratio;
 mod world;
 
+pub use self::adaptive::SweepStats;
 pub use self::contacts::EngineContact;
 pub use self::error::EngineError;
+pub use self::min_pitch_check::{check_pitch, PitchCheck};
 pub use self::model::EngineModel;
 pub use self::settings::EngineSettings;
+pub use self::speed_ratio::SpeedRatioPeak;

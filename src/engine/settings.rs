@@ -1,21 +1,36 @@
 //! `EngineSettings`: the knobs of the engine model as a plain `Default`
 //! struct, deserialisable from a scene file (unknown fields are rejected).
 //!
-//! Defaults were chosen from measurements on question 1 (223 boards, head at
-//! 1 m/s, error = largest handle distance from the analytic model over every
-//! whole second):
+//! Step rate and substeps were chosen from measurements on question 1 (223
+//! boards, head at 1 m/s, one Gauss–Seidel sweep, error = largest handle
+//! distance from the analytic model over every whole second):
 //!
 //! | step (Hz) | substeps | span (s) | max position error (m) | CPU (s) |
 //! |---|---|---|---|---|
 //! | 60  | 4 | 300 | 2.3e-5 | 3.6 |
-//! | 120 | 4 | 300 | 4.3e-6 | 7.3 |
+//! | 120 | 4 | 300 | 4.3e-6 | 6.1 |
 //! | 240 | 4 | 300 | 1.9e-6 | 14.1 |
 //! | 480 | 4 | 300 | 5.7e-7 | 26.3 |
 //! | 120 | 1 / 2 / 8 | 20 | 5.5e-4 / 1.2e-4 / 2.4e-5 | |
 //! | 240 | 1 | 20 | 1.5e-4 | |
 //!
-//! Four substeps is the sweet spot at every rate tried: fewer leave the
-//! joint rows unconverged, more (at the same step) were measured worse.
+//! Four substeps is the sweet spot on the smooth spiral, where more solver
+//! work (substeps or sweeps) was measured worse. Off it the error follows the
+//! sweeps, not the step: question 4 from −5 to 20 s at 120 Hz × 4 substeps
+//! (wall time on the loaded machine) and the serpentine's first 30 s:
+//!
+//! | scene | step (Hz) | sweeps per substep | max position error (m) | wall (s) |
+//! |---|---|---|---|---|
+//! | question 4 | 120 | 1 / 8 / 32 / 128 | 1.44e-1 / 3.64e-2 / 2.71e-3 / 7.05e-4 | 0.57 / 1.08 / 1.82 / 6.13 |
+//! | question 4 | 240 | 16 | 4.61e-3 | 3.21 |
+//! | question 4 | 120 | error control (1–32) | 2.71e-3 (−3 to 16 s) | 2.9 |
+//! | serpentine | 120 | 1 / 8 | 1.43e-2 / 6.8e-4 | 1.3 / 2.2 |
+//! | serpentine | 120 | error control (1–32) | 2.5e-4 | 2.7 (CPU) |
+//!
+//! Hence the sweeps come from an error control (`adaptive.rs`), with its
+//! residual target of 1e-6 m: at 1e-5 m question 1 is the same, but the
+//! figure of eight's first 30 s gave 3.2e-4 m (1.6e-4 m at 1e-6 m), the
+//! spline's 5.6e-4 m (1.4e-4 m) and the serpentine's 1.6e-3 m (2.5e-4 m).
 
 use crate::units::Meter;
 use serde::Deserialize;
@@ -34,8 +49,21 @@ pub struct EngineSettings {
     /// (default: `true`). Off, only the head is driven and the chain drifts.
     pub path_correction: bool,
     /// Whether rapier warm-starts joint impulses from the previous step
-    /// (default: `true`; measured to make no difference to question 1).
+    /// (default: `true`; in rapier 0.36 it changes nothing, because each
+    /// joint's warm impulse is applied right before that joint is solved,
+    /// which undoes it: see `adaptive.rs`).
     pub warmstart_joints: bool,
+    /// Fewest Gauss–Seidel sweeps per substep (rapier's
+    /// `num_internal_pgs_iterations`), where every step starts (default: `1`).
+    pub pgs_iterations: usize,
+    /// Most Gauss–Seidel sweeps per substep the error control may use
+    /// (default: `32`; equal to `pgs_iterations` turns the control off).
+    pub max_pgs_iterations: usize,
+    /// Residual the error control holds each step to (m) (default: `1e-6`):
+    /// the largest joint gap or handle distance from the path after a step.
+    /// Above it the next step gets twice the sweeps, below an eighth of it
+    /// half as many (see `adaptive.rs`).
+    pub residual_target: Meter,
     /// Largest allowed gap between the two bodies at any handle joint (m)
     /// (default: `1e-3`).
     pub joint_tolerance: Meter,
@@ -50,14 +78,18 @@ impl Default for EngineSettings {
 }
 
 impl EngineSettings {
-    /// The default: 120 Hz, 4 substeps; 4.3e-6 m against the analytic model
-    /// over the 300 s of question 1, about 200 µs of CPU per step.
+    /// The default: 120 Hz, 4 substeps, 1 to 32 sweeps by the error control;
+    /// 4.3e-6 m against the analytic model over the 300 s of question 1
+    /// (one sweep throughout), about 170 µs of CPU per step there.
     pub fn accurate() -> Self {
         Self {
             step_hz: 120.0,
             substeps: 4,
             path_correction: true,
             warmstart_joints: true,
+            pgs_iterations: 1,
+            max_pgs_iterations: 32,
+            residual_target: 1e-6,
             joint_tolerance: 1e-3,
             path_tolerance: 1e-3,
         }
@@ -85,6 +117,19 @@ impl EngineSettings {
         }
         if self.substeps == 0 || self.substeps > 1000 {
             return bad("substeps", self.substeps as f64, "must be in 1..=1000");
+        }
+        if self.pgs_iterations == 0 || self.pgs_iterations > 1000 {
+            return bad("pgs_iterations", self.pgs_iterations as f64, "must be in 1..=1000");
+        }
+        if self.max_pgs_iterations < self.pgs_iterations || self.max_pgs_iterations > 1000 {
+            return bad(
+                "max_pgs_iterations",
+                self.max_pgs_iterations as f64,
+                "must be in pgs_iterations..=1000",
+            );
+        }
+        if !(self.residual_target.is_finite() && self.residual_target > 0.0) {
+            return bad("residual_target", self.residual_target, "must be finite and > 0");
         }
         if self.joint_tolerance.is_nan() || self.joint_tolerance <= 0.0 {
             return bad("joint_tolerance", self.joint_tolerance, "must be > 0 (may be infinite)");
