@@ -2,7 +2,7 @@
 //! boards over the whole coil-in against the pitch, the scan's points, the
 //! root (the minimum pitch) marked and the feasible side shaded.
 
-use super::figure::{draw_err, render, short_number, Figure, ImageFormat, PlotError};
+use super::figure::{draw_err, draw_legend, draw_mesh, render, Figure, ImageFormat, PlotError};
 use crate::units::Meter;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -76,17 +76,7 @@ impl Figure for ClearanceFigure<'_> {
                 .label("collision-free pitches")
                 .legend(|(x, y)| Rectangle::new([(x, y - 6), (x + 20, y + 6)], FEASIBLE.filled()));
         }
-        chart
-            .configure_mesh()
-            .light_line_style(RGBColor(238, 238, 238))
-            .x_desc("pitch (m)")
-            .y_desc("smallest gap between boards (m)")
-            .x_label_formatter(&|v| short_number(*v))
-            // A tick at zero can come out as −2.8e−17.
-            .y_label_formatter(&|v| short_number(if v.abs() < 1e-12 { 0.0 } else { *v }))
-            .label_style(("sans-serif", 14))
-            .draw()
-            .map_err(draw_err)?;
+        draw_mesh(&mut chart, "pitch (m)", "smallest gap between boards (m)")?;
         chart
             .draw_series(std::iter::once(PathElement::new(
                 vec![(x0, 0.0), (x1, 0.0)],
@@ -114,14 +104,7 @@ impl Figure for ClearanceFigure<'_> {
                 .draw_series(std::iter::once(Circle::new((self.root, 0.0), 6, ROOT.filled())))
                 .map_err(draw_err)?;
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.9))
-            .border_style(RGBColor(200, 200, 200))
-            .label_font(("sans-serif", 15))
-            .position(SeriesLabelPosition::UpperLeft)
-            .draw()
-            .map_err(draw_err)?;
+        draw_legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
         Ok(())
     }
 }

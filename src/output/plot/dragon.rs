@@ -3,7 +3,7 @@
 //! optional pair of boards (say, the first two to touch) in red. Both axes
 //! have the same scale, so the picture is the dragon's true shape.
 
-use super::figure::{draw_err, equal_aspect, render, short_number, Figure, ImageFormat, PlotError};
+use super::figure::{draw_err, draw_legend, plane_chart, render, Figure, ImageFormat, PlotError};
 use crate::chain::ChainState;
 use crate::dragon::DragonSpec;
 use crate::path::Path;
@@ -173,32 +173,10 @@ impl Figure for DragonPicture<'_> {
             format_time(self.state.t)
         );
         let area = root.titled(&title, ("sans-serif", 24)).map_err(draw_err)?;
-        let (margin, x_area, y_area) = (15u32, 45u32, 60u32);
-        let (w, h) = area.dim_in_pixel();
-        let plot_px = (
-            w.saturating_sub(2 * margin + y_area),
-            h.saturating_sub(2 * margin + x_area),
-        );
-        let ((xa, xb), (ya, yb)) = equal_aspect(window.0, window.1, plot_px);
-        // What is drawn is clipped to the chart, which equal_aspect widened.
-        let window = ((xa, xb), (ya, yb));
-        let mut chart = ChartBuilder::on(&area)
-            .margin(margin)
-            .x_label_area_size(x_area)
-            .y_label_area_size(y_area)
-            .build_cartesian_2d(xa..xb, ya..yb)
-            .map_err(draw_err)?;
-        chart
-            .configure_mesh()
-            .light_line_style(RGBColor(238, 238, 238))
-            .bold_line_style(RGBColor(215, 215, 215))
-            .x_desc("x (m)")
-            .y_desc("y (m)")
-            .x_label_formatter(&|v| short_number(*v))
-            .y_label_formatter(&|v| short_number(*v))
-            .label_style(("sans-serif", 14))
-            .draw()
-            .map_err(draw_err)?;
+        // What is drawn is clipped to the chart, which plane_chart widens
+        // to the pixels' aspect.
+        let (mut chart, window) = plane_chart(&area, window.0, window.1)?;
+        let ((xa, _), (_, yb)) = window;
 
         if let Some(path) = self.path {
             for run in runs_inside(&path_polyline(path, self.state), window) {
@@ -310,14 +288,7 @@ impl Figure for DragonPicture<'_> {
             }
         }
         if circles > 0 {
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(RGBColor(200, 200, 200))
-                .label_font(("sans-serif", 14))
-                .position(SeriesLabelPosition::LowerRight)
-                .draw()
-                .map_err(draw_err)?;
+            draw_legend(&mut chart, SeriesLabelPosition::LowerRight)?;
         }
 
         if let Some((a, b)) = self.highlight {

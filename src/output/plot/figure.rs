@@ -5,6 +5,7 @@
 //! `plot/mod.rs`). Text is laid out with the DejaVu Sans font compiled into
 //! the crate (`assets/DejaVuSans.ttf`), so no system font is needed.
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::{register_font, FontStyle};
@@ -182,6 +183,73 @@ pub(crate) fn short_number(v: f64) -> String {
         let s = format!("{v:.3}");
         s.trim_end_matches('0').trim_end_matches('.').to_string()
     }
+}
+
+/// A chart with `f64` axes, as most figures draw.
+pub(crate) type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// The grid, ticks and axis names of a figure: light grid lines, numbers
+/// shortened by [`short_number`] (a tick of round-off size, −2.8e−17, shown
+/// as 0) and 14 px labels.
+pub(crate) fn draw_mesh<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Chart<'a, DB>,
+    x_desc: &str,
+    y_desc: &str,
+) -> Result<(), PlotError> {
+    let tick = |v: &f64| short_number(if v.abs() < 1e-12 { 0.0 } else { *v });
+    chart
+        .configure_mesh()
+        .light_line_style(RGBColor(238, 238, 238))
+        .bold_line_style(RGBColor(215, 215, 215))
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
+        .label_style(("sans-serif", 14))
+        .draw()
+        .map_err(draw_err)
+}
+
+/// A chart of the plane in metres with both axes at one scale: the window
+/// `x` × `y` (m) widened to the plot's pixel aspect, the grid drawn. Returns
+/// the chart and the window it shows.
+#[expect(clippy::type_complexity, reason = "a chart and the ((x₀, x₁), (y₀, y₁)) it shows")]
+pub(crate) fn plane_chart<'a, DB: DrawingBackend + 'a>(
+    area: &'a DrawingArea<DB, Shift>,
+    x: (f64, f64),
+    y: (f64, f64),
+) -> Result<(Chart<'a, DB>, ((f64, f64), (f64, f64))), PlotError> {
+    let (margin, x_area, y_area) = (15u32, 45u32, 60u32);
+    let (w, h) = area.dim_in_pixel();
+    let plot_px = (
+        w.saturating_sub(2 * margin + y_area),
+        h.saturating_sub(2 * margin + x_area),
+    );
+    let ((xa, xb), (ya, yb)) = equal_aspect(x, y, plot_px);
+    let mut chart = ChartBuilder::on(area)
+        .margin(margin)
+        .x_label_area_size(x_area)
+        .y_label_area_size(y_area)
+        .build_cartesian_2d(xa..xb, ya..yb)
+        .map_err(draw_err)?;
+    draw_mesh(&mut chart, "x (m)", "y (m)")?;
+    Ok((chart, ((xa, xb), (ya, yb))))
+}
+
+/// The legend of a figure's labelled series at `position`, on a light
+/// box.
+pub(crate) fn draw_legend<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Chart<'a, DB>,
+    position: SeriesLabelPosition,
+) -> Result<(), PlotError> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.9))
+        .border_style(RGBColor(200, 200, 200))
+        .label_font(("sans-serif", 14))
+        .position(position)
+        .draw()
+        .map_err(draw_err)
 }
 
 #[cfg(test)]

@@ -1,7 +1,7 @@
 //! Line figures: the x–y trajectories of chosen handles over a report's
 //! samples, and the engine-against-analytic error curves on a log axis.
 
-use super::figure::{draw_err, equal_aspect, render, short_number, Figure, ImageFormat, PlotError};
+use super::figure::{draw_err, draw_legend, plane_chart, render, short_number, Figure, ImageFormat, PlotError};
 use crate::output::Report;
 use crate::units::Second;
 use plotters::coord::Shift;
@@ -83,29 +83,7 @@ impl Figure for Trajectories<'_> {
             short_number(t_last)
         );
         let area = root.titled(&title, ("sans-serif", 24)).map_err(draw_err)?;
-        let (margin, x_area, y_area) = (15u32, 45u32, 60u32);
-        let (w, h) = area.dim_in_pixel();
-        let plot_px = (
-            w.saturating_sub(2 * margin + y_area),
-            h.saturating_sub(2 * margin + x_area),
-        );
-        let ((xa, xb), (ya, yb)) = equal_aspect((x0 - pad, x1 + pad), (y0 - pad, y1 + pad), plot_px);
-        let mut chart = ChartBuilder::on(&area)
-            .margin(margin)
-            .x_label_area_size(x_area)
-            .y_label_area_size(y_area)
-            .build_cartesian_2d(xa..xb, ya..yb)
-            .map_err(draw_err)?;
-        chart
-            .configure_mesh()
-            .light_line_style(RGBColor(238, 238, 238))
-            .x_desc("x (m)")
-            .y_desc("y (m)")
-            .x_label_formatter(&|v| short_number(*v))
-            .y_label_formatter(&|v| short_number(*v))
-            .label_style(("sans-serif", 14))
-            .draw()
-            .map_err(draw_err)?;
+        let (mut chart, _) = plane_chart(&area, (x0 - pad, x1 + pad), (y0 - pad, y1 + pad))?;
         for (i, (line, &h)) in lines.into_iter().zip(self.handles).enumerate() {
             let c = colour(i);
             let start = line[0];
@@ -118,14 +96,7 @@ impl Figure for Trajectories<'_> {
                 .draw_series(std::iter::once(Circle::new(start, 4, c.filled())))
                 .map_err(draw_err)?;
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 14))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(draw_err)?;
+        draw_legend(&mut chart, SeriesLabelPosition::UpperRight)?;
         Ok(())
     }
 }
@@ -175,6 +146,7 @@ impl Figure for ErrorCurves<'_> {
             .y_label_area_size(75)
             .build_cartesian_2d(t0..t1, (e0..e1).log_scale())
             .map_err(draw_err)?;
+        // A log axis: its own ticks, not draw_mesh's.
         chart
             .configure_mesh()
             .light_line_style(RGBColor(238, 238, 238))
@@ -198,8 +170,8 @@ impl Figure for ErrorCurves<'_> {
         }
         chart
             .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
+            .background_style(WHITE.mix(0.9))
+            .border_style(RGBColor(200, 200, 200))
             .label_font(("sans-serif", 14))
             .position(SeriesLabelPosition::LowerRight)
             .draw()

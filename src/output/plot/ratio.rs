@@ -3,7 +3,7 @@
 //! curve sampled finely around the peak, so the peak touches the limit), the
 //! limit drawn across.
 
-use super::figure::{draw_err, render, short_number, Figure, ImageFormat, PlotError};
+use super::figure::{draw_err, draw_legend, draw_mesh, render, Figure, ImageFormat, PlotError};
 use crate::units::{MeterPerSecond, Second};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -124,16 +124,7 @@ impl RatioFigure<'_> {
             .y_label_area_size(70)
             .build_cartesian_2d(t0..t1, (lo - pad)..(hi + pad))
             .map_err(draw_err)?;
-        chart
-            .configure_mesh()
-            .light_line_style(RGBColor(238, 238, 238))
-            .x_desc(x_desc)
-            .y_desc("handle speed (m/s)")
-            .x_label_formatter(&|v| short_number(*v))
-            .y_label_formatter(&|v| short_number(*v))
-            .label_style(("sans-serif", 14))
-            .draw()
-            .map_err(draw_err)?;
+        draw_mesh(&mut chart, x_desc, "handle speed (m/s)")?;
         for h in (0..handles).filter(|&h| h != self.peak_handle) {
             let line: Vec<(f64, f64)> = samples()
                 .filter_map(|(&t, row)| row.get(h).map(|&v| (t, v)))
@@ -184,14 +175,7 @@ impl RatioFigure<'_> {
                 .label(format!("peak {:.6} m/s at t = {:.5} s", self.peak.1, self.peak.0))
                 .legend(|(x, y)| Circle::new((x + 10, y), 5, LIMIT.filled()));
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.9))
-            .border_style(RGBColor(200, 200, 200))
-            .label_font(("sans-serif", 14))
-            .position(SeriesLabelPosition::LowerRight)
-            .draw()
-            .map_err(draw_err)?;
+        draw_legend(&mut chart, SeriesLabelPosition::LowerRight)?;
         Ok(())
     }
 }

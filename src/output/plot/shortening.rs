@@ -2,7 +2,7 @@
 //! its entry radius, one line per radius ratio, candidates the dragon can
 //! follow without a collision filled, the others crossed.
 
-use super::figure::{draw_err, render, short_number, Figure, ImageFormat, PlotError};
+use super::figure::{draw_err, draw_legend, draw_mesh, render, Figure, ImageFormat, PlotError};
 use super::study::ShorteningPoint;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -65,16 +65,7 @@ impl Figure for ShorteningFigure<'_> {
             .y_label_area_size(70)
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(draw_err)?;
-        chart
-            .configure_mesh()
-            .light_line_style(RGBColor(238, 238, 238))
-            .x_desc("entry radius (m)")
-            .y_desc("S-curve length (m)")
-            .x_label_formatter(&|v| short_number(*v))
-            .y_label_formatter(&|v| short_number(*v))
-            .label_style(("sans-serif", 14))
-            .draw()
-            .map_err(draw_err)?;
+        draw_mesh(&mut chart, "entry radius (m)", "S-curve length (m)")?;
         let mut ratios: Vec<f64> = pts.iter().map(|p| p.ratio).collect();
         ratios.sort_by(f64::total_cmp);
         ratios.dedup();
@@ -113,14 +104,7 @@ impl Figure for ShorteningFigure<'_> {
             ("sans-serif", 15).into_font().color(&BLACK),
         ))
         .map_err(draw_err)?;
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.9))
-            .border_style(RGBColor(200, 200, 200))
-            .label_font(("sans-serif", 15))
-            .position(SeriesLabelPosition::LowerRight)
-            .draw()
-            .map_err(draw_err)?;
+        draw_legend(&mut chart, SeriesLabelPosition::LowerRight)?;
         Ok(())
     }
 }

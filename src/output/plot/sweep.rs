@@ -1,7 +1,7 @@
 //! The sweep figure: each of a sweep's figures against the swept value, one
 //! panel per figure (first contact time, smallest separation, peak speed).
 
-use super::figure::{draw_err, render, short_number, Figure, ImageFormat, PlotError};
+use super::figure::{draw_err, draw_mesh, render, Figure, ImageFormat, PlotError};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -70,16 +70,7 @@ impl Figure for SweepFigure<'_> {
                 .y_label_area_size(80)
                 .build_cartesian_2d(x0..x1, y0..y1)
                 .map_err(draw_err)?;
-            chart
-                .configure_mesh()
-                .light_line_style(RGBColor(238, 238, 238))
-                .x_desc(self.x_label)
-                .y_desc(s.label.as_str())
-                .x_label_formatter(&|v| short_number(*v))
-                .y_label_formatter(&|v| short_number(*v))
-                .label_style(("sans-serif", 14))
-                .draw()
-                .map_err(draw_err)?;
+            draw_mesh(&mut chart, self.x_label, s.label.as_str())?;
             let c = RGBColor(0, 114, 178);
             chart
                 .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
