@@ -20,6 +20,7 @@
 use super::broad_phase::{Disc, DiscGrid};
 use super::certify::{advances_bounded, certify, swept_disc, PairOutcome};
 use super::frame::Frame;
+use super::separation::smallest_gap;
 use super::shift::{moving_forward, ShiftSymmetry};
 use super::{AnalyticModel, ModelError};
 use crate::chain::ChainState;
@@ -35,10 +36,6 @@ pub struct ContactOptions {
     pub t_start: Second,
     /// End of the search (s).
     pub t_end: Second,
-    /// Broad-phase margin (m) (default: `2.0`). No longer used by
-    /// [`first_contact`], whose pair hierarchy needs no margin; kept so that
-    /// existing option sets still build.
-    pub broad_margin: Meter,
     /// Largest certified interval (s) (default: `2.0`).
     pub max_step: Second,
     /// Accuracy of the contact time (s) (default: `1e-11`).
@@ -56,7 +53,6 @@ impl Default for ContactOptions {
         Self {
             t_start: 0.0,
             t_end: f64::INFINITY,
-            broad_margin: 2.0,
             max_step: 2.0,
             time_tol: 1e-11,
             max_steps: 1_000_000,
@@ -78,17 +74,6 @@ pub struct Contact {
     pub state: ChainState,
     /// Number of certified intervals (steps) taken.
     pub steps: usize,
-}
-
-/// A gap between a pair of boards at an instant.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PairGap {
-    /// Time (s).
-    pub t: Second,
-    /// Signed separating-axis gap (m).
-    pub gap: Meter,
-    /// The pair, 0-based, front one first.
-    pub boards: (usize, usize),
 }
 
 /// Growth of the step from one certified interval to the next.
@@ -454,74 +439,4 @@ pub fn first_contact(model: &AnalyticModel<'_>, opts: ContactOptions) -> Result<
         steps += 1;
     }
     Err(ModelError::SearchStalled { t, steps })
-}
-
-/// Smallest separating-axis gap (m) over the non-neighbour pairs whose
-/// bounding circles come within `margin` (m), and the pair (the first in
-/// order on a tie); `None` if no pair comes that close. `grid` is scratch.
-/// The pairs are streamed, not collected: a dragon lying on itself many
-/// times over (100,000 boards on one circle) has billions of them.
-fn smallest_gap(poses: &[BoardPose], margin: Meter, grid: &mut DiscGrid) -> Option<(Meter, (usize, usize))> {
-    rebuild_grid(grid, poses, margin);
-    let mut best: Option<(Meter, (usize, usize))> = None;
-    for a in 0..poses.len() {
-        grid.for_each_partner(a, 2, |b| {
-            let cand = (sat_gap(&poses[a], &poses[b]), (a, b));
-            let better = best.is_none_or(|cur| cand.0.total_cmp(&cur.0).then(cand.1.cmp(&cur.1)).is_lt());
-            if better {
-                best = Some(cand);
-            }
-        });
-    }
-    best
-}
-
-fn rebuild_grid(grid: &mut DiscGrid, poses: &[BoardPose], margin: Meter) {
-    grid.rebuild(
-        poses.iter().map(|p| Disc {
-            x: p.centre.x,
-            y: p.centre.y,
-            r: p.bounding_radius(),
-        }),
-        margin,
-    );
-}
-
-/// The first pair of non-neighbour boards that overlap at `st` (smallest
-/// front board, then smallest rear board), with its (negative) gap, or
-/// `None`. Stops at the first front board with an overlap, so a refusal
-/// costs no more than finding it; memory is the grid's, linear in the
-/// number of boards.
-pub fn first_overlap(model: &AnalyticModel<'_>, st: &ChainState) -> Option<PairGap> {
-    let poses: Vec<BoardPose> = (0..st.len().saturating_sub(1))
-        .map(|k| st.board(model.dragon, k))
-        .collect();
-    let mut grid = DiscGrid::default();
-    rebuild_grid(&mut grid, &poses, 0.0);
-    for a in 0..poses.len() {
-        let mut hit: Option<(usize, Meter)> = None;
-        grid.for_each_partner(a, 2, |b| {
-            let gap = sat_gap(&poses[a], &poses[b]);
-            if gap < 0.0 && hit.is_none_or(|(hb, _)| b < hb) {
-                hit = Some((b, gap));
-            }
-        });
-        if let Some((b, gap)) = hit {
-            return Some(PairGap {
-                t: st.t,
-                gap,
-                boards: (a, b),
-            });
-        }
-    }
-    None
-}
-
-/// Smallest gap (m) over the non-neighbour pairs whose bounding circles come
-/// within `margin` (m) at the state given, or `None` if no pair does.
-pub fn min_separation(model: &AnalyticModel<'_>, st: &ChainState, margin: Meter) -> Option<PairGap> {
-    let poses: Vec<BoardPose> = (0..st.len().saturating_sub(1))
-        .map(|k| st.board(model.dragon, k))
-        .collect();
-    smallest_gap(&poses, margin, &mut DiscGrid::default()).map(|(gap, boards)| PairGap { t: st.t, gap, boards })
 }

@@ -8,10 +8,12 @@ mod collision;
 mod continuity;
 mod frame;
 mod model;
+mod separation;
 mod shift;
 
-pub use self::collision::{first_contact, first_overlap, min_separation, Contact, ContactOptions, PairGap};
+pub use self::collision::{first_contact, Contact, ContactOptions};
 pub use self::continuity::{check_continuity, ContinuityOptions, Discontinuity};
+pub use self::separation::{first_overlap, min_separation, PairGap};
 // Head motion is shared with the engine model; re-exported here for convenience.
 pub use self::model::{AnalyticModel, ModelError};
 pub use crate::motion::{HeadError, HeadIntegrator, HeadMotion};
