@@ -3,19 +3,10 @@
 //! follow without a collision filled, the others crossed.
 
 use super::figure::{draw_err, draw_legend, draw_mesh, render, Figure, ImageFormat, PlotError};
+use super::lines::LINE_COLOURS;
 use super::study::ShorteningPoint;
 use plotters::coord::Shift;
 use plotters::prelude::*;
-
-/// Colours of the ratios' lines, in turn (Okabe–Ito).
-const COLOURS: [RGBColor; 6] = [
-    RGBColor(0, 114, 178),
-    RGBColor(230, 159, 0),
-    RGBColor(0, 158, 115),
-    RGBColor(204, 121, 167),
-    RGBColor(86, 180, 233),
-    RGBColor(213, 94, 0),
-];
 
 struct ShorteningFigure<'a> {
     points: &'a [ShorteningPoint],
@@ -70,7 +61,7 @@ impl Figure for ShorteningFigure<'_> {
         ratios.sort_by(f64::total_cmp);
         ratios.dedup();
         for (i, &k) in ratios.iter().enumerate() {
-            let c = COLOURS[i % COLOURS.len()];
+            let c = LINE_COLOURS[i % LINE_COLOURS.len()];
             let mut line: Vec<&ShorteningPoint> = pts.iter().copied().filter(|p| p.ratio == k).collect();
             line.sort_by(|a, b| a.entry_radius.total_cmp(&b.entry_radius));
             // Lines of equal length lie on each other: offset each ratio's
