@@ -27,7 +27,8 @@ pub use self::files::{scene_files, FileOptions, FilesError};
 pub use self::plot::{
     clearance_plot, dragon_picture, error_plot, picture_handles, report_pictures, shortening_plot, speed_heatmap,
     speed_ratio_plot, study_pictures, sweep_plot, trajectory_plot, DragonPicture, ImageFormat, Mark, PlotError,
-    SCurveMarks, ShorteningPoint, StudyDragon, StudyPlot, SweepSeries, DEFAULT_PICTURE_SIZE, HIGHLIGHT_FILL, LEVELS,
+    SCurveMarks, ShorteningPoint, SpeedRatios, StudyDragon, StudyPlot, SweepSeries, DEFAULT_PICTURE_SIZE,
+    HIGHLIGHT_FILL, LEVELS,
 };
 pub use self::summary::{human_summary, summary_json};
 pub use self::table::{ContactReport, Report, ReportRow};

@@ -5,7 +5,7 @@
 
 use super::model_error;
 use crate::analytic::{AnalyticModel, HeadIntegrator, HeadMotion};
-use crate::output::{SCurveMarks, ShorteningPoint, StudyDragon, StudyPlot};
+use crate::output::{SCurveMarks, ShorteningPoint, SpeedRatios, StudyDragon, StudyPlot};
 use crate::path::{CompositePath, Path as _, Spiral};
 use crate::scene::{Scene, SceneError};
 use crate::studies::turnaround::turnaround_model;
@@ -136,16 +136,18 @@ pub(super) fn speed_limit_plot(
     }
     let boards = scene.dragon.board_count();
     Ok(StudyPlot::MaxHeadSpeed {
-        times: states.iter().map(|st| st.t / v).collect(),
-        speeds: states
-            .iter()
-            .map(|st| st.speed.iter().map(|s| s * v).collect())
-            .collect(),
-        peak_handle: h,
-        peak_curve,
-        peak: (r.peak_time, r.peak_ratio * v),
-        limit: options.speed_limit,
-        head_speed: v,
+        speeds: SpeedRatios {
+            times: states.iter().map(|st| st.t / v).collect(),
+            speeds: states
+                .iter()
+                .map(|st| st.speed.iter().map(|s| s * v).collect())
+                .collect(),
+            peak_handle: h,
+            peak_curve,
+            peak: (r.peak_time, r.peak_ratio * v),
+            limit: options.speed_limit,
+            head_speed: v,
+        },
         dragon: StudyDragon {
             path: Arc::new(path.clone()),
             state: peak_state,

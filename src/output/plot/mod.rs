@@ -25,7 +25,7 @@ pub(crate) use self::figure::test_support;
 pub use self::figure::{ImageFormat, PlotError, DEFAULT_PICTURE_SIZE};
 pub use self::heatmap::{speed_heatmap, LEVELS};
 pub use self::lines::{error_plot, trajectory_plot};
-pub use self::ratio::speed_ratio_plot;
+pub use self::ratio::{speed_ratio_plot, SpeedRatios};
 pub use self::report::{picture_handles, report_pictures};
 pub use self::shortening::shortening_plot;
 pub use self::study::{study_pictures, SCurveMarks, ShorteningPoint, StudyDragon, StudyPlot};

@@ -18,50 +18,37 @@ const PEAK: RGBColor = RGBColor(230, 120, 0);
 /// The limit (red).
 const LIMIT: RGBColor = RGBColor(213, 0, 0);
 
-struct RatioFigure<'a> {
-    times: &'a [Second],
-    speeds: &'a [Vec<MeterPerSecond>],
-    peak_handle: usize,
-    peak_curve: &'a [(Second, MeterPerSecond)],
-    peak: (Second, MeterPerSecond),
-    limit: MeterPerSecond,
-    head_speed: MeterPerSecond,
+/// What the figure shows: every handle's speed over the passage at the
+/// answer's head speed, and the binding handle's peak.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SpeedRatios {
+    /// Sample times (s) at the answer's head speed.
+    pub times: Vec<Second>,
+    /// Every handle's speed (m/s) at every sample: `speeds[k][h]`.
+    pub speeds: Vec<Vec<MeterPerSecond>>,
+    /// The binding handle.
+    pub peak_handle: usize,
+    /// The binding handle's curve, finely sampled around the peak, as
+    /// (t (s), speed (m/s)).
+    pub peak_curve: Vec<(Second, MeterPerSecond)>,
+    /// The refined peak (t (s), speed (m/s)).
+    pub peak: (Second, MeterPerSecond),
+    /// The handle speed limit (m/s).
+    pub limit: MeterPerSecond,
+    /// The answer: the largest head speed (m/s), in the title.
+    pub head_speed: MeterPerSecond,
 }
 
-/// Speeds (m/s) of every handle at `times` (`speeds[k][h]`), with the
-/// binding handle's fine curve and its peak, the handle speed `limit` and
-/// the head speed in the title, as SVG or PNG bytes of `size` (px).
-#[expect(
-    clippy::too_many_arguments,
-    reason = "one figure's data, each part named at the call"
-)]
-pub fn speed_ratio_plot(
-    times: &[Second],
-    speeds: &[Vec<MeterPerSecond>],
-    peak_handle: usize,
-    peak_curve: &[(Second, MeterPerSecond)],
-    peak: (Second, MeterPerSecond),
-    limit: MeterPerSecond,
-    head_speed: MeterPerSecond,
-    format: ImageFormat,
-    size: (u32, u32),
-) -> Result<Vec<u8>, PlotError> {
-    if times.is_empty() || speeds.len() != times.len() {
+struct RatioFigure<'a>(&'a SpeedRatios);
+
+/// `data` as SVG or PNG bytes of `size` (px): every handle's speed in grey,
+/// the binding one highlighted with its fine curve and peak, the limit
+/// across, and a lower panel zoomed on the peak.
+pub fn speed_ratio_plot(data: &SpeedRatios, format: ImageFormat, size: (u32, u32)) -> Result<Vec<u8>, PlotError> {
+    if data.times.is_empty() || data.speeds.len() != data.times.len() {
         return Err(PlotError::Empty("speed samples that do not match their times"));
     }
-    render(
-        &RatioFigure {
-            times,
-            speeds,
-            peak_handle,
-            peak_curve,
-            peak,
-            limit,
-            head_speed,
-        },
-        format,
-        size,
-    )
+    render(&RatioFigure(data), format, size)
 }
 
 /// Half-width (s) of the lower panel's window around the peak.
@@ -71,14 +58,14 @@ impl Figure for RatioFigure<'_> {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError> {
         let title = format!(
             "Question 5: handle speeds at the largest head speed, {:.7} m/s",
-            self.head_speed
+            self.0.head_speed
         );
         let area = root.titled(&title, ("sans-serif", 22)).map_err(draw_err)?;
         let (_, h) = area.dim_in_pixel();
         let (top, bottom) = area.split_vertically(h * 55 / 100);
-        let (t0, t1) = (self.times[0], self.times[self.times.len() - 1]);
+        let (t0, t1) = (self.0.times[0], self.0.times[self.0.times.len() - 1]);
         self.panel(&top, (t0, t1), "time (s), 0 when the head starts the S-curve")?;
-        let zoom = ((self.peak.0 - ZOOM).max(t0), (self.peak.0 + ZOOM).min(t1));
+        let zoom = ((self.0.peak.0 - ZOOM).max(t0), (self.0.peak.0 + ZOOM).min(t1));
         self.panel(&bottom, zoom, "time (s), around the peak")?;
         Ok(())
     }
@@ -94,23 +81,24 @@ impl RatioFigure<'_> {
     ) -> Result<(), PlotError> {
         let (t0, t1) = (span.0, span.1.max(span.0 + 1e-9));
         let in_span = |t: f64| t >= t0 && t <= t1;
-        let handles = self.speeds.iter().map(Vec::len).max().unwrap_or(0);
-        let shown = self.times.iter().filter(|&&t| in_span(t)).count();
+        let handles = self.0.speeds.iter().map(Vec::len).max().unwrap_or(0);
+        let shown = self.0.times.iter().filter(|&&t| in_span(t)).count();
         let stride = (shown * handles).div_ceil(MAX_POINTS).max(1);
         let samples = || {
-            self.times
+            self.0
+                .times
                 .iter()
-                .zip(self.speeds)
+                .zip(&self.0.speeds)
                 .filter(|(&t, _)| in_span(t))
                 .step_by(stride)
         };
         let finite = |v: &&f64| v.is_finite();
         let hi = samples()
             .flat_map(|(_, row)| row.iter())
-            .chain(self.peak_curve.iter().filter(|p| in_span(p.0)).map(|p| &p.1))
+            .chain(self.0.peak_curve.iter().filter(|p| in_span(p.0)).map(|p| &p.1))
             .filter(finite)
             .copied()
-            .fold(self.limit, f64::max);
+            .fold(self.0.limit, f64::max);
         let lo = samples()
             .flat_map(|(_, row)| row.iter())
             .filter(finite)
@@ -125,7 +113,7 @@ impl RatioFigure<'_> {
             .build_cartesian_2d(t0..t1, (lo - pad)..(hi + pad))
             .map_err(draw_err)?;
         draw_mesh(&mut chart, x_desc, "handle speed (m/s)")?;
-        for h in (0..handles).filter(|&h| h != self.peak_handle) {
+        for h in (0..handles).filter(|&h| h != self.0.peak_handle) {
             let line: Vec<(f64, f64)> = samples()
                 .filter_map(|(&t, row)| row.get(h).map(|&v| (t, v)))
                 .filter(|p| p.1.is_finite())
@@ -133,7 +121,7 @@ impl RatioFigure<'_> {
             let drawn = chart
                 .draw_series(std::iter::once(PathElement::new(line, OTHERS.stroke_width(1))))
                 .map_err(draw_err)?;
-            if h == usize::from(self.peak_handle == 0) {
+            if h == usize::from(self.0.peak_handle == 0) {
                 drawn
                     .label("every other handle")
                     .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], OTHERS.stroke_width(2)));
@@ -141,38 +129,39 @@ impl RatioFigure<'_> {
         }
         // The binding handle: the coarse samples outside the fine window, the
         // fine curve inside it.
-        let (f0, f1) = match (self.peak_curve.first(), self.peak_curve.last()) {
+        let (f0, f1) = match (self.0.peak_curve.first(), self.0.peak_curve.last()) {
             (Some(a), Some(b)) => (a.0, b.0),
             _ => (f64::INFINITY, f64::NEG_INFINITY),
         };
         let mut line: Vec<(f64, f64)> = self
+            .0
             .times
             .iter()
-            .zip(self.speeds)
-            .filter_map(|(&t, row)| row.get(self.peak_handle).map(|&v| (t, v)))
+            .zip(&self.0.speeds)
+            .filter_map(|(&t, row)| row.get(self.0.peak_handle).map(|&v| (t, v)))
             .filter(|p| p.0 < f0 || p.0 > f1)
-            .chain(self.peak_curve.iter().copied())
+            .chain(self.0.peak_curve.iter().copied())
             .filter(|p| in_span(p.0) && p.1.is_finite())
             .collect();
         line.sort_by(|a, b| a.0.total_cmp(&b.0));
         chart
             .draw_series(std::iter::once(PathElement::new(line, PEAK.stroke_width(2))))
             .map_err(draw_err)?
-            .label(format!("handle {} (binding)", self.peak_handle))
+            .label(format!("handle {} (binding)", self.0.peak_handle))
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], PEAK.stroke_width(2)));
         chart
             .draw_series(std::iter::once(PathElement::new(
-                vec![(t0, self.limit), (t1, self.limit)],
+                vec![(t0, self.0.limit), (t1, self.0.limit)],
                 LIMIT.stroke_width(1),
             )))
             .map_err(draw_err)?
-            .label(format!("limit {} m/s", self.limit))
+            .label(format!("limit {} m/s", self.0.limit))
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], LIMIT.stroke_width(2)));
-        if in_span(self.peak.0) {
+        if in_span(self.0.peak.0) {
             chart
-                .draw_series(std::iter::once(Circle::new(self.peak, 6, LIMIT.filled())))
+                .draw_series(std::iter::once(Circle::new(self.0.peak, 6, LIMIT.filled())))
                 .map_err(draw_err)?
-                .label(format!("peak {:.6} m/s at t = {:.5} s", self.peak.1, self.peak.0))
+                .label(format!("peak {:.6} m/s at t = {:.5} s", self.0.peak.1, self.0.peak.0))
                 .legend(|(x, y)| Circle::new((x + 10, y), 5, LIMIT.filled()));
         }
         draw_legend(&mut chart, SeriesLabelPosition::LowerRight)?;
@@ -191,23 +180,27 @@ mod tests {
             .iter()
             .map(|&t| (0..5).map(|h| 1.0 + 0.1 * f64::from(h) * (t / 49.0)).collect())
             .collect();
-        let svg = speed_ratio_plot(
-            &times,
-            &speeds,
-            4,
-            &[(48.5, 1.38), (49.0, 1.4)],
-            (49.0, 1.4),
-            2.0,
-            1.25,
-            ImageFormat::Svg,
-            (800, 600),
-        )
-        .unwrap();
+        let data = SpeedRatios {
+            times,
+            speeds,
+            peak_handle: 4,
+            peak_curve: vec![(48.5, 1.38), (49.0, 1.4)],
+            peak: (49.0, 1.4),
+            limit: 2.0,
+            head_speed: 1.25,
+        };
+        let svg = speed_ratio_plot(&data, ImageFormat::Svg, (800, 600)).unwrap();
         let svg = String::from_utf8(svg).unwrap();
         assert!(svg.contains("handle 4 (binding)"));
         assert!(svg.contains("limit 2 m/s"));
         assert!(svg.contains("peak 1.400000 m/s"));
         assert!(svg.contains("1.2500000 m/s"), "the head speed is in the title");
-        assert!(speed_ratio_plot(&[], &[], 0, &[], (0.0, 0.0), 2.0, 1.0, ImageFormat::Svg, (800, 600)).is_err());
+        let empty = SpeedRatios {
+            times: Vec::new(),
+            speeds: Vec::new(),
+            peak_curve: Vec::new(),
+            ..data
+        };
+        assert!(speed_ratio_plot(&empty, ImageFormat::Svg, (800, 600)).is_err());
     }
 }

@@ -11,12 +11,12 @@
 use super::clearance::clearance_plot;
 use super::dragon::{dragon_picture, DragonPicture, Mark};
 use super::figure::{ImageFormat, PlotError, DEFAULT_PICTURE_SIZE};
-use super::ratio::speed_ratio_plot;
+use super::ratio::{speed_ratio_plot, SpeedRatios};
 use super::shortening::shortening_plot;
 use crate::chain::ChainState;
 use crate::dragon::DragonSpec;
 use crate::path::Path;
-use crate::units::{Meter, MeterPerSecond, Second};
+use crate::units::Meter;
 use std::sync::Arc;
 
 /// The dragon at one instant of a study, on the path it then follows.
@@ -83,22 +83,8 @@ pub enum StudyPlot {
     },
     /// Question 5.
     MaxHeadSpeed {
-        /// Sample times (s) at the answer's head speed.
-        times: Vec<Second>,
-        /// Every handle's speed (m/s) at every sample, at the answer's head
-        /// speed: `speeds[k][h]`.
-        speeds: Vec<Vec<MeterPerSecond>>,
-        /// The binding handle, and its curve finely sampled around the peak
-        /// as (t (s), speed (m/s)).
-        peak_handle: usize,
-        /// The peak handle's finely sampled curve.
-        peak_curve: Vec<(Second, MeterPerSecond)>,
-        /// The refined peak (t (s), speed (m/s)).
-        peak: (Second, MeterPerSecond),
-        /// The handle speed limit (m/s).
-        limit: MeterPerSecond,
-        /// The answer: the largest head speed (m/s).
-        head_speed: MeterPerSecond,
+        /// Every handle's speed over the passage and the binding peak.
+        speeds: SpeedRatios,
         /// The dragon at the peak instant, the fastest board red.
         dragon: StudyDragon,
     },
@@ -191,29 +177,10 @@ pub fn study_pictures(
                 ));
             }
         }
-        StudyPlot::MaxHeadSpeed {
-            times,
-            speeds,
-            peak_handle,
-            peak_curve,
-            peak,
-            limit,
-            head_speed,
-            dragon: d,
-        } => {
+        StudyPlot::MaxHeadSpeed { speeds, dragon: d } => {
             files.push((
                 format!("speed_ratios.{ext}"),
-                speed_ratio_plot(
-                    times,
-                    speeds,
-                    *peak_handle,
-                    peak_curve,
-                    *peak,
-                    *limit,
-                    *head_speed,
-                    format,
-                    (1200, 800),
-                )?,
+                speed_ratio_plot(speeds, format, (1200, 800))?,
             ));
             // The turnaround where the peak happens, and the dragon around it.
             let m = 6.5;
