@@ -172,7 +172,11 @@ fn engine_with_bar(
         bar.enable_steady_tick(std::time::Duration::from_millis(200));
     }
     let span = (t1 - t0).max(1e-300);
-    let result = run_engine_with_progress(scene, &|t| bar.set_position((1000.0 * (t - t0) / span) as u64));
+    let result = run_engine_with_progress(
+        scene,
+        &|t| bar.set_position((1000.0 * (t - t0) / span) as u64),
+        &crate::cancel::CancelToken::default(),
+    );
     bar.finish_and_clear();
     result
 }

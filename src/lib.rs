@@ -20,6 +20,7 @@
 //! ```
 
 pub mod analytic;
+pub mod cancel;
 pub mod chain;
 pub mod cli;
 pub mod compare;

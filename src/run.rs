@@ -7,6 +7,7 @@ use crate::analytic::{
     check_continuity, first_contact, first_overlap, AnalyticModel, ContactOptions, ContinuityOptions, Discontinuity,
     HeadError, HeadMotion, ModelError,
 };
+use crate::cancel::CancelToken;
 use crate::chain::{ChainError, ChainState};
 use crate::engine::{EngineError, EngineModel};
 use crate::output::{ContactReport, Report, ReportRow};
@@ -365,17 +366,24 @@ pub struct EngineFigures {
 /// contact study: the search, then the samples before the contact and the
 /// state at it from a second run).
 pub fn run_engine(scene: &Scene) -> Result<(Report, EngineFigures), SceneError> {
-    run_engine_with_progress(scene, &|_| ())
+    run_engine_with_progress(scene, &|_| (), &CancelToken::default())
 }
 
 /// Like [`run_engine`], calling `progress` with each sample time (s) as it
-/// is reached (not during a contact search, which runs as one piece).
-pub fn run_engine_with_progress(scene: &Scene, progress: &dyn Fn(f64)) -> Result<(Report, EngineFigures), SceneError> {
+/// is reached (not during a contact search, which runs as one piece), and
+/// stopping with [`SceneError::Cancelled`] at the first engine step after
+/// `cancel` is cancelled.
+pub fn run_engine_with_progress(
+    scene: &Scene,
+    progress: &dyn Fn(f64),
+    cancel: &CancelToken,
+) -> Result<(Report, EngineFigures), SceneError> {
     let (t_min, t_max) = (scene.times[0], scene.t_end);
     check_engine_cost(scene)?;
     let head = || head_motion(scene);
     let new_engine = || {
         EngineModel::new(scene.path.as_ref(), &scene.dragon, head(), scene.engine, t_min)
+            .map(|m| m.with_cancel(cancel.clone()))
             .map_err(|e| engine_error(scene, e))
     };
     let mut report = Report::new(scene, "engine");
@@ -396,7 +404,7 @@ pub fn run_engine_with_progress(scene: &Scene, progress: &dyn Fn(f64)) -> Result
             // a contact before the circle at p_min − margin.
             let r = min_pitch(&scene.dragon, options).map_err(|e| study_error(scene, e))?;
             let check = |pitch| {
-                crate::engine::check_pitch(
+                crate::engine::check_pitch_cancellable(
                     &scene.dragon,
                     pitch,
                     options.start_theta,
@@ -404,6 +412,7 @@ pub fn run_engine_with_progress(scene: &Scene, progress: &dyn Fn(f64)) -> Result
                     scene.head_speed,
                     scene.engine,
                     MIN_PITCH_LEAD,
+                    cancel,
                 )
                 .map_err(|e| engine_error(scene, e))
             };
@@ -447,7 +456,8 @@ pub fn run_engine_with_progress(scene: &Scene, progress: &dyn Fn(f64)) -> Result
                 r.t_end,
             );
             let mut engine = EngineModel::new(scene.path.as_ref(), &scene.dragon, head, scene.engine, options.t_start)
-                .map_err(|e| engine_error(scene, e))?;
+                .map_err(|e| engine_error(scene, e))?
+                .with_cancel(cancel.clone());
             let peak = engine
                 .speed_ratio_peak(r.t_end, options.speed_limit)
                 .map_err(|e| engine_error(scene, e))?;
@@ -567,6 +577,10 @@ pub fn engine_error(scene: &Scene, e: EngineError) -> SceneError {
     match e {
         EngineError::Head(h) => model_error(scene, ModelError::Head(h)),
         EngineError::InitialChain { t, source } => model_error(scene, ModelError::Chain { t, source }),
+        EngineError::Cancelled { t } => SceneError::Cancelled {
+            file: scene.file.clone(),
+            t,
+        },
         other => scene.error("engine", format!("the engine model stopped: {other}")),
     }
 }

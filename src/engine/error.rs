@@ -95,4 +95,10 @@ pub enum EngineError {
         /// Which figure: "position", "angle", "velocity".
         figure: &'static str,
     },
+    /// The run's [`CancelToken`](crate::cancel::CancelToken) was cancelled.
+    #[error("cancelled at t = {t:.6} s")]
+    Cancelled {
+        /// Time (s) reached.
+        t: Second,
+    },
 }

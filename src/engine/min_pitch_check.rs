@@ -11,6 +11,7 @@
 //! pitch, so a lead of 20 s covers it.
 
 use super::{EngineContact, EngineError, EngineModel, EngineSettings};
+use crate::cancel::CancelToken;
 use crate::dragon::DragonSpec;
 use crate::motion::{HeadIntegrator, HeadMotion};
 use crate::path::{Path, Spiral};
@@ -39,13 +40,38 @@ pub fn check_pitch(
     settings: EngineSettings,
     lead: Second,
 ) -> Result<PitchCheck, EngineError> {
+    check_pitch_cancellable(
+        dragon,
+        pitch,
+        start_theta,
+        circle_radius,
+        speed,
+        settings,
+        lead,
+        &CancelToken::default(),
+    )
+}
+
+/// [`check_pitch`], stopping with [`EngineError::Cancelled`] once `cancel`
+/// is cancelled.
+#[allow(clippy::too_many_arguments)]
+pub fn check_pitch_cancellable(
+    dragon: &DragonSpec,
+    pitch: Meter,
+    start_theta: Radian,
+    circle_radius: Meter,
+    speed: MeterPerSecond,
+    settings: EngineSettings,
+    lead: Second,
+    cancel: &CancelToken,
+) -> Result<PitchCheck, EngineError> {
     let path = Spiral::coil_in(pitch);
     let q0 = path.q_of_theta(start_theta);
     let q_circle = path.q_of_theta(circle_radius / path.b());
     let t_circle = (path.s_of_q(q_circle) - path.s_of_q(q0)) / speed;
     let head = HeadMotion::new(&path, q0, speed, HeadIntegrator::ClosedForm, 0.0, t_circle);
     let t_start = (t_circle - lead).max(0.0);
-    let mut model = EngineModel::new(&path, dragon, head, settings, t_start)?;
+    let mut model = EngineModel::new(&path, dragon, head, settings, t_start)?.with_cancel(cancel.clone());
     let contact = model.first_contact(t_circle)?;
     Ok(PitchCheck {
         pitch,

@@ -14,6 +14,7 @@ use super::health::{self, HealthFigures};
 use super::projection::OnPath;
 use super::world::ChainWorld;
 use super::{EngineContact, EngineError, EngineSettings};
+use crate::cancel::CancelToken;
 use crate::chain::{handle_speeds, solve_chain, ChainState};
 use crate::dragon::DragonSpec;
 use crate::motion::HeadMotion;
@@ -38,6 +39,8 @@ pub struct EngineModel<'a> {
     worst: HealthFigures,
     /// Sweeps per substep of the next step (`adaptive.rs`).
     sweeps: SweepControl,
+    /// Checked before every step.
+    cancel: CancelToken,
 }
 
 impl std::fmt::Debug for EngineModel<'_> {
@@ -106,7 +109,15 @@ impl<'a> EngineModel<'a> {
             steps: 0,
             worst: HealthFigures::default(),
             sweeps: SweepControl::new(&settings),
+            cancel: CancelToken::default(),
         })
+    }
+
+    /// The model stops with [`EngineError::Cancelled`] at the first step
+    /// after `token` is cancelled.
+    pub fn with_cancel(mut self, token: CancelToken) -> Self {
+        self.cancel = token;
+        self
     }
 
     /// Current simulated time (s).
@@ -145,6 +156,9 @@ impl<'a> EngineModel<'a> {
         dt: Second,
         events: &dyn rapier2d_f64::pipeline::EventHandler,
     ) -> Result<(), EngineError> {
+        if self.cancel.is_cancelled() {
+            return Err(EngineError::Cancelled { t: self.t });
+        }
         let q_head = self.head.q_at(self.path, t_end)?;
         self.driver
             .prepare(&mut self.cw, self.path, &self.now, q_head, self.t, dt)?;

@@ -48,6 +48,16 @@ pub enum SceneError {
         /// What is wrong, in the user's terms.
         message: String,
     },
+    /// The run was cancelled before it ended (a [`CancelToken`]).
+    ///
+    /// [`CancelToken`]: crate::cancel::CancelToken
+    #[error("{file}: the run was cancelled at t = {t:.6} s")]
+    Cancelled {
+        /// The file.
+        file: String,
+        /// Simulated time (s) reached.
+        t: Second,
+    },
 }
 
 /// The study a scene asks for, checked.
