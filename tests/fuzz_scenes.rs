@@ -490,6 +490,7 @@ fn check_error(e: &SceneError, text: &str) -> Result<(), TestCaseError> {
             prop_assert!(!field.is_empty(), "error without a field: {msg}\n{text}")
         }
         SceneError::Io { .. } => prop_assert!(false, "I/O error from text: {msg}"),
+        SceneError::Cancelled { .. } => prop_assert!(false, "nothing cancels these runs: {msg}"),
     }
     Ok(())
 }

@@ -54,7 +54,10 @@ pub fn check_pitch(
 
 /// [`check_pitch`], stopping with [`EngineError::Cancelled`] once `cancel`
 /// is cancelled.
-#[allow(clippy::too_many_arguments, reason = "the seven figures of check_pitch and the token")]
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the seven figures of check_pitch and the token"
+)]
 pub fn check_pitch_cancellable(
     dragon: &DragonSpec,
     pitch: Meter,
