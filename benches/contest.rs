@@ -5,7 +5,7 @@
 //!
 //! Run with `cargo bench --bench contest`.
 
-use benchdragon::analytic::{first_contact, AnalyticModel, ContactOptions, HeadIntegrator, HeadMotion};
+use benchdragon::analytic::{first_contact, AnalyticModel, ContactOptions, HeadIntegrator, HeadMotion, HeadSpec};
 use benchdragon::dragon::DragonSpec;
 use benchdragon::path::Spiral;
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -19,7 +19,16 @@ fn contest(c: &mut Criterion) {
     let path = Spiral::coil_in(0.55);
     let dragon = DragonSpec::contest();
     let q0 = path.q_of_theta(32.0 * std::f64::consts::PI);
-    let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, 300.0);
+    let head = HeadMotion::new(
+        &path,
+        HeadSpec {
+            q0,
+            speed: 1.0,
+            integrator: HeadIntegrator::ClosedForm,
+            t_min: 0.0,
+            t_max: 300.0,
+        },
+    );
     let model = AnalyticModel::new(&path, &dragon, head);
     let times: Vec<f64> = (0..=300).map(f64::from).collect();
 

@@ -22,7 +22,9 @@
 //!
 //! Run with `cargo bench --bench scale`.
 
-use benchdragon::analytic::{first_contact, min_separation, AnalyticModel, ContactOptions, HeadIntegrator, HeadMotion};
+use benchdragon::analytic::{
+    first_contact, min_separation, AnalyticModel, ContactOptions, HeadIntegrator, HeadMotion, HeadSpec,
+};
 use benchdragon::chain::ChainState;
 use benchdragon::dragon::DragonSpec;
 use benchdragon::engine::{EngineModel, EngineSettings};
@@ -50,7 +52,16 @@ fn analytic(c: &mut Criterion) {
     sample.sample_size(20).measurement_time(Duration::from_secs(3));
     for &n in &SIZES {
         let d = dragon(n);
-        let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, 300.0);
+        let head = HeadMotion::new(
+            &path,
+            HeadSpec {
+                q0,
+                speed: 1.0,
+                integrator: HeadIntegrator::ClosedForm,
+                t_min: 0.0,
+                t_max: 300.0,
+            },
+        );
         let model = AnalyticModel::new(&path, &d, head);
         let warm = model.state(100.0).expect("state at 100 s");
         let mut out = ChainState::default();
@@ -69,7 +80,16 @@ fn analytic(c: &mut Criterion) {
     broad.sample_size(10).measurement_time(Duration::from_secs(3));
     for &n in &SIZES {
         let d = dragon(n);
-        let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, 300.0);
+        let head = HeadMotion::new(
+            &path,
+            HeadSpec {
+                q0,
+                speed: 1.0,
+                integrator: HeadIntegrator::ClosedForm,
+                t_min: 0.0,
+                t_max: 300.0,
+            },
+        );
         let model = AnalyticModel::new(&path, &d, head);
         let st = model.state(100.0).expect("state at 100 s");
         broad.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
@@ -84,7 +104,16 @@ fn analytic(c: &mut Criterion) {
         group.sample_size(10).measurement_time(Duration::from_secs(5));
         for &n in &SIZES {
             let d = dragon(n);
-            let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, 300.0);
+            let head = HeadMotion::new(
+                &path,
+                HeadSpec {
+                    q0,
+                    speed: 1.0,
+                    integrator: HeadIntegrator::ClosedForm,
+                    t_min: 0.0,
+                    t_max: 300.0,
+                },
+            );
             let model = AnalyticModel::new(&path, &d, head);
             let opts = ContactOptions {
                 t_start: 0.0,
@@ -107,7 +136,16 @@ fn engine(c: &mut Criterion) {
     for n in [223, 2_000] {
         let d = dragon(n);
         let build = || {
-            let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, 400.0);
+            let head = HeadMotion::new(
+                &path,
+                HeadSpec {
+                    q0,
+                    speed: 1.0,
+                    integrator: HeadIntegrator::ClosedForm,
+                    t_min: 0.0,
+                    t_max: 400.0,
+                },
+            );
             EngineModel::new(&path, &d, head, EngineSettings::default(), 0.0)
         };
         if let Err(e) = build() {

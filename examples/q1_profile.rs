@@ -1,7 +1,7 @@
 //! Runs question 1's table repeatedly, for profiling:
 //! `cargo run --release --example q1_profile -- 200`.
 
-use benchdragon::analytic::{AnalyticModel, HeadIntegrator, HeadMotion};
+use benchdragon::analytic::{AnalyticModel, HeadIntegrator, HeadMotion, HeadSpec};
 use benchdragon::dragon::DragonSpec;
 use benchdragon::path::Spiral;
 
@@ -10,7 +10,16 @@ fn main() {
     let path = Spiral::coil_in(0.55);
     let dragon = DragonSpec::contest();
     let q0 = path.q_of_theta(32.0 * std::f64::consts::PI);
-    let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, 300.0);
+    let head = HeadMotion::new(
+        &path,
+        HeadSpec {
+            q0,
+            speed: 1.0,
+            integrator: HeadIntegrator::ClosedForm,
+            t_min: 0.0,
+            t_max: 300.0,
+        },
+    );
     let model = AnalyticModel::new(&path, &dragon, head);
     let times: Vec<f64> = (0..=300).map(f64::from).collect();
     let start = std::time::Instant::now();

@@ -1,7 +1,7 @@
 //! Runs question 2's contact search repeatedly, for profiling:
 //! `cargo run --release --example q2_profile -- 20`.
 
-use benchdragon::analytic::{first_contact, AnalyticModel, ContactOptions, HeadIntegrator, HeadMotion};
+use benchdragon::analytic::{first_contact, AnalyticModel, ContactOptions, HeadIntegrator, HeadMotion, HeadSpec};
 use benchdragon::dragon::DragonSpec;
 use benchdragon::path::Spiral;
 
@@ -11,7 +11,16 @@ fn main() {
     let path = Spiral::coil_in(0.55);
     let dragon = DragonSpec::contest();
     let q0 = path.q_of_theta(32.0 * std::f64::consts::PI);
-    let head = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, 300.0);
+    let head = HeadMotion::new(
+        &path,
+        HeadSpec {
+            q0,
+            speed: 1.0,
+            integrator: HeadIntegrator::ClosedForm,
+            t_min: 0.0,
+            t_max: 300.0,
+        },
+    );
     let model = AnalyticModel::new(&path, &dragon, head);
     let start = std::time::Instant::now();
     let mut last = None;

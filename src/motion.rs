@@ -41,6 +41,22 @@ pub enum HeadError {
     },
 }
 
+/// What sets the head's motion: where it is at t = 0, how fast it goes,
+/// how its position is computed, and the time span the RK4 grid covers.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HeadSpec {
+    /// Native path parameter of the head at t = 0.
+    pub q0: f64,
+    /// Speed along the path (m/s).
+    pub speed: MeterPerSecond,
+    /// Closed form or RK4.
+    pub integrator: HeadIntegrator,
+    /// Earliest time (s) the RK4 grid covers.
+    pub t_min: Second,
+    /// Latest time (s) the RK4 grid covers.
+    pub t_max: Second,
+}
+
 /// Head motion: at t = 0 the head is at arc length `s0` (m) and it moves
 /// forward at `speed` (m/s).
 #[derive(Clone, Debug)]
@@ -55,16 +71,16 @@ pub struct HeadMotion {
 }
 
 impl HeadMotion {
-    /// Head motion starting at native parameter `q0` at t = 0. For RK4 the
-    /// grid covers `[t_min, t_max]` (s).
-    pub fn new(
-        path: &dyn Path,
-        q0: f64,
-        speed: MeterPerSecond,
-        integrator: HeadIntegrator,
-        t_min: Second,
-        t_max: Second,
-    ) -> Self {
+    /// Head motion on `path` as `spec` sets it: at native parameter
+    /// `spec.q0` at t = 0; for RK4 the grid covers `[t_min, t_max]` (s).
+    pub fn new(path: &dyn Path, spec: HeadSpec) -> Self {
+        let HeadSpec {
+            q0,
+            speed,
+            integrator,
+            t_min,
+            t_max,
+        } = spec;
         let mut head = Self {
             s0: path.s_of_q(q0),
 

@@ -23,7 +23,8 @@ pub struct SweepPoint {
     pub values: Vec<(String, f64)>,
     /// First contact time (s), for contact studies that found one.
     pub collision_time: Option<Second>,
-    /// The touching boards (from 1), with `collision_time`.
+    /// The touching boards (0-based; `sweep.csv` numbers them from 1), with
+    /// `collision_time`.
     pub colliding_boards: Option<(usize, usize)>,
     /// Smallest separating-axis gap (m) between non-neighbour boards over the
     /// samples (0 at a contact).
@@ -247,8 +248,8 @@ pub fn sweep_csv(points: &[SweepPoint]) -> Result<Vec<u8>, csv::Error> {
     for p in points {
         let mut row: Vec<String> = p.values.iter().map(|(_, v)| format!("{v}")).collect();
         row.push(opt(p.collision_time.map(|t| format!("{t:.9}"))));
-        row.push(opt(p.colliding_boards.map(|b| b.0.to_string())));
-        row.push(opt(p.colliding_boards.map(|b| b.1.to_string())));
+        row.push(opt(p.colliding_boards.map(|b| (b.0 + 1).to_string())));
+        row.push(opt(p.colliding_boards.map(|b| (b.1 + 1).to_string())));
         row.push(format!("{:.12}", p.min_separation));
         row.push(format!("{:.12}", p.peak_speed));
         row.push(p.peak_handle.to_string());

@@ -18,7 +18,7 @@
 //! browser checks print why they were skipped (the others still run),
 //! except with `CI=true`, where they fail: CI must not pass untested.
 
-use benchdragon::analytic::{first_contact, AnalyticModel, ContactOptions, HeadIntegrator, HeadMotion};
+use benchdragon::analytic::{first_contact, AnalyticModel, ContactOptions, HeadIntegrator, HeadMotion, HeadSpec};
 use benchdragon::dragon::DragonSpec;
 use benchdragon::output::{
     animation_html, dragon_picture, Animation, AnimationContact, AnimationModel, DragonPicture, ImageFormat,
@@ -185,7 +185,16 @@ fn question_one() -> (Spiral, DragonSpec) {
 
 fn head(path: &Spiral, integrator: HeadIntegrator, t_max: f64) -> HeadMotion {
     let q0 = path.q_of_theta(32.0 * std::f64::consts::PI);
-    HeadMotion::new(path, q0, 1.0, integrator, 0.0, t_max)
+    HeadMotion::new(
+        path,
+        HeadSpec {
+            q0,
+            speed: 1.0,
+            integrator,
+            t_min: 0.0,
+            t_max,
+        },
+    )
 }
 
 #[test]

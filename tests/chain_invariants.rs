@@ -7,7 +7,7 @@
 //!   1e-6 m/s;
 //! - the RK4 head converges to the closed form at fourth order.
 
-use benchdragon::analytic::{AnalyticModel, HeadIntegrator, HeadMotion};
+use benchdragon::analytic::{AnalyticModel, HeadIntegrator, HeadMotion, HeadSpec};
 use benchdragon::chain::ChainState;
 use benchdragon::dragon::DragonSpec;
 use benchdragon::path::Spiral;
@@ -22,7 +22,16 @@ fn question_one_times() -> Vec<f64> {
 
 fn trajectory(path: &Spiral, dragon: &DragonSpec, times: &[f64]) -> Vec<ChainState> {
     let q0 = path.q_of_theta(32.0 * PI);
-    let head = HeadMotion::new(path, q0, 1.0, HeadIntegrator::ClosedForm, -1.0, 301.0);
+    let head = HeadMotion::new(
+        path,
+        HeadSpec {
+            q0,
+            speed: 1.0,
+            integrator: HeadIntegrator::ClosedForm,
+            t_min: -1.0,
+            t_max: 301.0,
+        },
+    );
     AnalyticModel::new(path, dragon, head).trajectory(times).unwrap()
 }
 
@@ -109,12 +118,30 @@ fn speeds_equal_central_differences_of_positions_in_time() {
 fn the_rk4_head_converges_to_the_closed_form_at_fourth_order() {
     let path = Spiral::coil_in(PITCH);
     let q0 = path.q_of_theta(32.0 * PI);
-    let exact = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, 420.0);
+    let exact = HeadMotion::new(
+        &path,
+        HeadSpec {
+            q0,
+            speed: 1.0,
+            integrator: HeadIntegrator::ClosedForm,
+            t_min: 0.0,
+            t_max: 420.0,
+        },
+    );
     // Near the centre (t = 412 s, r ≈ 2.3 m) the error is well above round-off.
     let t = 412.0;
     let q_exact = exact.q_at(&path, t).unwrap();
     let err = |step: f64| {
-        let rk = HeadMotion::new(&path, q0, 1.0, HeadIntegrator::Rk4 { step }, 0.0, 420.0);
+        let rk = HeadMotion::new(
+            &path,
+            HeadSpec {
+                q0,
+                speed: 1.0,
+                integrator: HeadIntegrator::Rk4 { step },
+                t_min: 0.0,
+                t_max: 420.0,
+            },
+        );
         (rk.q_at(&path, t).unwrap() - q_exact).abs()
     };
     let errors: Vec<f64> = [2.0, 1.0, 0.5].iter().map(|&h| err(h)).collect();

@@ -11,7 +11,7 @@
 //! front slows down, and the tail runs 13 % fast (`src/engine/adaptive.rs`).
 
 use benchdragon::engine::EngineModel;
-use benchdragon::motion::HeadMotion;
+use benchdragon::motion::{HeadMotion, HeadSpec};
 use benchdragon::scene::load_scene;
 
 /// The analytic limit (m/s), `max_head_speed` in the README.
@@ -21,7 +21,16 @@ const ANALYTIC_LIMIT: f64 = 1.2462664;
 fn the_engine_finds_the_speed_ratio_peak_near_the_analytic_one() {
     let p = format!("{}/scenes/q5_speed_limit.ron", env!("CARGO_MANIFEST_DIR"));
     let scene = load_scene(std::path::Path::new(&p)).expect("scene");
-    let head = HeadMotion::new(scene.path.as_ref(), scene.head_q0, 1.0, scene.integrator, 0.0, 30.0);
+    let head = HeadMotion::new(
+        scene.path.as_ref(),
+        HeadSpec {
+            q0: scene.head_q0,
+            speed: 1.0,
+            integrator: scene.integrator,
+            t_min: 0.0,
+            t_max: 30.0,
+        },
+    );
     let mut engine = EngineModel::new(scene.path.as_ref(), &scene.dragon, head, scene.engine, 0.0).expect("engine");
     let peak = engine.speed_ratio_peak(30.0, 2.0).expect("the engine runs 30 s");
     let diff = peak.max_head_speed - ANALYTIC_LIMIT;

@@ -8,7 +8,7 @@
 //! README's "0.05 m by 1.1 s"). The measurement tables (ignored tests) assert
 //! that the errors fall with the step rate.
 
-use benchdragon::analytic::{AnalyticModel, HeadIntegrator, HeadMotion};
+use benchdragon::analytic::{AnalyticModel, HeadIntegrator, HeadMotion, HeadSpec};
 use benchdragon::dragon::DragonSpec;
 use benchdragon::engine::{EngineError, EngineModel, EngineSettings};
 use benchdragon::path::Spiral;
@@ -22,7 +22,16 @@ fn question_one() -> (Spiral, DragonSpec) {
 
 fn head(path: &Spiral, t_max: f64) -> HeadMotion {
     let q0 = path.q_of_theta(32.0 * std::f64::consts::PI);
-    HeadMotion::new(path, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, t_max)
+    HeadMotion::new(
+        path,
+        HeadSpec {
+            q0,
+            speed: 1.0,
+            integrator: HeadIntegrator::ClosedForm,
+            t_min: 0.0,
+            t_max,
+        },
+    )
 }
 
 /// CPU time (s) of the calling thread, from `/proc/thread-self/stat`
@@ -218,7 +227,18 @@ fn convergence_table() {
 fn engine_accepts_an_rk4_head_and_stays_within_ten_micrometres() {
     let (path, dragon) = question_one();
     let q0 = path.q_of_theta(32.0 * std::f64::consts::PI);
-    let rk4 = || HeadMotion::new(&path, q0, 1.0, HeadIntegrator::Rk4 { step: 0.1 }, 0.0, 10.0);
+    let rk4 = || {
+        HeadMotion::new(
+            &path,
+            HeadSpec {
+                q0,
+                speed: 1.0,
+                integrator: HeadIntegrator::Rk4 { step: 0.1 },
+                t_min: 0.0,
+                t_max: 10.0,
+            },
+        )
+    };
     let times: Vec<f64> = (0..=10).map(f64::from).collect();
     let analytic = AnalyticModel::new(&path, &dragon, rk4())
         .trajectory(&times)

@@ -20,15 +20,14 @@ fn question_two_scene_finds_the_contact_to_a_microsecond() {
     let report = benchdragon::run::run_analytic(&scene).unwrap();
     let c = report.contact.expect("a contact");
     assert!((c.time - 412.473838).abs() < 1e-6, "{}", c.time);
-    assert_eq!(c.boards, (1, 9));
+    // Boards 1 and 9, 0-based.
+    assert_eq!(c.boards, (0, 8));
 }
 
 fn figure(report: &benchdragon::output::Report, name: &str) -> serde_json::Value {
-    report
-        .figures
-        .iter()
-        .find(|(k, _)| k == name)
-        .map(|(_, v)| v.clone())
+    serde_json::json!(report.figures)
+        .get(name)
+        .cloned()
         .unwrap_or_else(|| panic!("no figure {name}"))
 }
 

@@ -75,5 +75,6 @@ fn a_sweep_of_question_two_matches_single_runs() {
         assert_eq!(*p, figures(&single, p.values.clone()));
     }
     assert!((points[2].collision_time.unwrap() - 412.473838).abs() < 1e-6);
-    assert_eq!(points[2].colliding_boards, Some((1, 9)));
+    // Boards 1 and 9, 0-based.
+    assert_eq!(points[2].colliding_boards, Some((0, 8)));
 }

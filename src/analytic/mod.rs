@@ -16,4 +16,4 @@ pub use self::continuity::{check_continuity, ContinuityOptions, Discontinuity};
 pub use self::separation::{first_overlap, min_separation, PairGap};
 // Head motion is shared with the engine model; re-exported here for convenience.
 pub use self::model::{AnalyticModel, ModelError};
-pub use crate::motion::{HeadError, HeadIntegrator, HeadMotion};
+pub use crate::motion::{HeadError, HeadIntegrator, HeadMotion, HeadSpec};

@@ -72,8 +72,7 @@ impl<'a> AnimationModel<'a> {
             frames: &report.states,
             contact: report.contact.as_ref().map(|c| AnimationContact {
                 time: c.time,
-                // The report numbers boards from 1.
-                boards: (c.boards.0.saturating_sub(1), c.boards.1.saturating_sub(1)),
+                boards: c.boards,
             }),
         }
     }

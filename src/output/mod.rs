@@ -4,11 +4,15 @@
 //! (SVG or PNG) and a self-contained HTML animation.
 
 mod animate;
+mod comparison;
+mod config;
 mod csv;
 mod dir;
+mod figures;
 mod file;
 mod files;
 mod plot;
+mod scan;
 mod summary;
 mod table;
 mod xlsx;
@@ -17,19 +21,27 @@ pub use self::animate::{
     animation_html, page_data, report_animation, AnimateError, Animation, AnimationContact, AnimationModel,
     DEFAULT_MAX_FRAMES,
 };
+pub use self::comparison::{comparison_files, human_comparison, ComparePitchCheck, CompareSummary, CompareSweeps};
+pub use self::config::{Labels, OutputConfig};
 pub use self::csv::trajectory_csv;
 pub use self::dir::{
-    check_name, check_out_folder, report_files, write_report, write_reports, OutputError, ReportFolder, LOCK_FILE,
-    LOCK_WAIT, MAX_NAME_BYTES,
+    check_name, check_out_folder, write_report, write_reports, OutputError, ReportFolder, LOCK_FILE, LOCK_WAIT,
+    MAX_NAME_BYTES,
+};
+pub use self::figures::{
+    ClearanceFigures, EngineMaxHeadSpeedFigures, EngineMinPitchFigures, EnginePitchVerdict, EngineRunFigures, GridPeak,
+    MaxHeadSpeedFigures, MinPitchFigures, SCurveFigures, ScanRow, ShorteningFigures, StudyFigures, SweepFigures,
+    TurnaroundFigures,
 };
 pub use self::file::{file_target, write_file_atomic};
-pub use self::files::{scene_files, FileOptions, FilesError};
+pub use self::files::{report_files, scene_files, FileOptions, FilesError};
 pub use self::plot::{
     clearance_plot, dragon_picture, error_plot, picture_handles, report_pictures, shortening_plot, speed_heatmap,
     speed_ratio_plot, study_pictures, sweep_plot, trajectory_plot, DragonPicture, ImageFormat, Mark, PlotError,
     SCurveMarks, ShorteningPoint, SpeedRatios, StudyDragon, StudyPlot, SweepSeries, DEFAULT_PICTURE_SIZE,
     HIGHLIGHT_FILL, LEVELS,
 };
+pub use self::scan::scan_csv;
 pub use self::summary::{human_summary, summary_json};
 pub use self::table::{ContactReport, Report, ReportRow};
 pub use self::xlsx::{contact_workbook, trajectory_workbook};

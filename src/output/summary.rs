@@ -5,7 +5,8 @@ use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
 
 /// The summary as JSON: `scene`, `study`, `model`, `report` rows and, for a
-/// contact study, `collision_time` (s) and `colliding_boards` (from 1).
+/// contact study, `collision_time` (s) and `colliding_boards` (from 1),
+/// then the study's figures and the engine's, by their names.
 pub fn summary_json(report: &Report) -> Value {
     let mut m = Map::new();
     m.insert("scene".into(), json!(report.scene));
@@ -19,7 +20,7 @@ pub fn summary_json(report: &Report) -> Value {
         match &report.contact {
             Some(c) => {
                 m.insert("collision_time".into(), json!(c.time));
-                m.insert("colliding_boards".into(), json!([c.boards.0, c.boards.1]));
+                m.insert("colliding_boards".into(), json!([c.boards.0 + 1, c.boards.1 + 1]));
             }
             None => {
                 m.insert("collision_time".into(), Value::Null);
@@ -27,10 +28,29 @@ pub fn summary_json(report: &Report) -> Value {
             }
         }
     }
-    for (k, v) in &report.figures {
-        m.insert(k.clone(), v.clone());
-    }
+    m.extend(figures(report));
     Value::Object(m)
+}
+
+/// The study's figures and the engine's, as `summary.json`'s top-level keys.
+fn figures(report: &Report) -> Map<String, Value> {
+    let mut m = Map::new();
+    for value in [json!(report.figures), json!(report.engine)] {
+        if let Value::Object(o) = value {
+            m.extend(o);
+        }
+    }
+    m
+}
+
+/// `value` as a `summary.json` file: pretty JSON, keys in alphabetical
+/// order at every level, and a final newline.
+pub fn json_file<T: serde::Serialize>(value: &T) -> Vec<u8> {
+    // Through a `Value`, whose maps keep their keys sorted.
+    let value = serde_json::to_value(value).expect("summaries hold only numbers, strings and lists");
+    let mut json = serde_json::to_vec_pretty(&value).expect("a JSON value always serialises");
+    json.push(b'\n');
+    json
 }
 
 /// A plain-text summary for people (written to stderr by the CLI).
@@ -49,12 +69,14 @@ pub fn human_summary(report: &Report) -> String {
         let _ = writeln!(
             s,
             "  first contact at t = {:.9} s between boards {} and {}",
-            c.time, c.boards.0, c.boards.1
+            c.time,
+            c.boards.0 + 1,
+            c.boards.1 + 1
         );
     } else if report.study == "first_contact" {
         let _ = writeln!(s, "  no contact within the time span");
     }
-    for (k, v) in &report.figures {
+    for (k, v) in &figures(report) {
         let text = v.to_string();
         if text.len() > 240 {
             let _ = writeln!(s, "  {k} = (see summary.json)");

@@ -1,8 +1,8 @@
 //! `Report`: what a scene run produced, shared by every writer.
 
+use super::{EngineRunFigures, OutputConfig, StudyFigures};
 use crate::chain::ChainState;
 use crate::dragon::DragonSpec;
-use crate::scene::{OutputConfig, Scene};
 use crate::units::{Meter, MeterPerSecond, Second};
 use serde::Serialize;
 
@@ -28,7 +28,8 @@ pub struct ReportRow {
 pub struct ContactReport {
     /// Time (s).
     pub time: Second,
-    /// The touching boards, numbered from 1 (head board = 1).
+    /// The touching boards, 0-based (head board = 0; the writers number
+    /// them from 1).
     pub boards: (usize, usize),
     /// All handles at that time.
     pub state: ChainState,
@@ -53,32 +54,14 @@ pub struct Report {
     pub rows: Vec<ReportRow>,
     /// First contact, for contact studies.
     pub contact: Option<ContactReport>,
-    /// Study figures beyond the rows (name, value), e.g. `min_pitch`.
-    pub figures: Vec<(String, serde_json::Value)>,
+    /// What the study found beyond the rows, typed.
+    pub figures: StudyFigures,
+    /// The engine's health figures, for engine runs.
+    pub engine: Option<EngineRunFigures>,
     /// Further files of the study (name, bytes), e.g. `scan.csv`.
     pub extra_files: Vec<(String, Vec<u8>)>,
     /// What the study's own pictures show, for studies that have them.
     pub study_plot: Option<super::StudyPlot>,
     /// What to write.
     pub outputs: OutputConfig,
-}
-
-impl Report {
-    /// An empty report for `scene`.
-    pub fn new(scene: &Scene, model: &'static str) -> Self {
-        Self {
-            scene: scene.stem.clone(),
-            name: scene.name.clone(),
-            study: scene.study.kind(),
-            model,
-            dragon: scene.dragon.clone(),
-            states: Vec::new(),
-            rows: Vec::new(),
-            contact: None,
-            figures: Vec::new(),
-            extra_files: Vec::new(),
-            study_plot: None,
-            outputs: scene.outputs.clone(),
-        }
-    }
 }

@@ -16,10 +16,10 @@
 //! time for a file about a fifth larger. The creation time stored in the
 //! file is fixed, so that reruns are byte-identical.
 
+use super::Labels;
 use super::Report;
 use crate::chain::ChainState;
 use crate::dragon::DragonSpec;
-use crate::scene::Labels;
 use rust_xlsxwriter::{ColNum, DocProperties, ExcelDateTime, Format, Workbook, Worksheet, XlsxError};
 
 /// The zip container's deflate level (1 fastest … 9 smallest; the crate's

@@ -3,8 +3,8 @@
 //! S-curve and shortening candidates, and every handle's speed over
 //! question 5's passage at the answer's head speed.
 
-use super::model_error;
-use crate::analytic::{AnalyticModel, HeadIntegrator, HeadMotion};
+use super::errors::model_error;
+use crate::analytic::{AnalyticModel, HeadIntegrator, HeadMotion, HeadSpec};
 use crate::output::{SCurveMarks, ShorteningPoint, SpeedRatios, StudyDragon, StudyPlot};
 use crate::path::{CompositePath, Path as _, Spiral};
 use crate::scene::{Scene, SceneError};
@@ -30,7 +30,16 @@ pub(super) fn min_pitch_plot(
     let spiral = Spiral::coil_in(r.min_pitch);
     let state = {
         let q0 = spiral.q_of_theta(options.start_theta);
-        let head = HeadMotion::new(&spiral, q0, 1.0, HeadIntegrator::ClosedForm, 0.0, r.critical.end_time);
+        let head = HeadMotion::new(
+            &spiral,
+            HeadSpec {
+                q0,
+                speed: 1.0,
+                integrator: HeadIntegrator::ClosedForm,
+                t_min: 0.0,
+                t_max: r.critical.end_time,
+            },
+        );
         let model = AnalyticModel::new(&spiral, &scene.dragon, head);
         model.state(r.critical.time).map_err(|e| model_error(scene, e))?
     };

@@ -5,13 +5,15 @@
 use crate::dragon::DragonSpec;
 use crate::engine::EngineSettings;
 use crate::motion::HeadIntegrator;
+use crate::output::OutputConfig;
 use crate::path::Path;
-use crate::path::SCurve;
-use crate::scene::config::{OutputConfig, PathConfig};
+use crate::path::{CompositePath, SCurve};
+use crate::scene::config::PathConfig;
 use crate::scene::locate_field;
 use crate::studies::{MinPitchOptions, ShorteningOptions, SpeedLimitOptions};
 use crate::units::{MeterPerSecond, Second};
 use std::fmt;
+use std::sync::Arc;
 
 /// A scene that could not be loaded, with where in the file.
 #[derive(Debug, thiserror::Error)]
@@ -97,7 +99,20 @@ pub enum Study {
     MaxHeadSpeed {
         /// Search settings.
         options: SpeedLimitOptions,
+        /// The turnaround it runs on: the scene's path, built and checked once.
+        path: TurnaroundPath,
     },
+}
+
+/// A turnaround's composite path shared by the scene and its study (equal
+/// when it is the same path).
+#[derive(Clone, Debug)]
+pub struct TurnaroundPath(pub Arc<CompositePath>);
+
+impl PartialEq for TurnaroundPath {
+    fn eq(&self, other: &Self) -> bool {
+        Arc::ptr_eq(&self.0, &other.0)
+    }
 }
 
 impl Study {
@@ -146,7 +161,7 @@ pub struct Scene {
     /// The boards.
     pub dragon: DragonSpec,
     /// The path.
-    pub path: Box<dyn Path>,
+    pub path: Arc<dyn Path>,
     /// Native path parameter of the head at t = 0.
     pub head_q0: f64,
     /// Head speed (m/s).

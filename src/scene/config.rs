@@ -4,7 +4,7 @@
 
 use crate::dragon::BoardSpec;
 use crate::motion::HeadIntegrator;
-use crate::output::ImageFormat;
+use crate::output::OutputConfig;
 use crate::path::SpiralDirection;
 use serde::{Deserialize, Serialize};
 
@@ -370,66 +370,4 @@ fn default_pitch_tol() -> f64 {
 }
 fn default_speed_limit() -> f64 {
     2.0
-}
-
-/// Language of the contest tables' labels.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
-pub enum Labels {
-    /// "head x (m)", "body 1 x (m)", … (default).
-    #[default]
-    #[serde(alias = "en")]
-    En,
-    /// The contest's own: "龙头x (m)", "第1节龙身x (m)", …
-    #[serde(alias = "zh")]
-    Zh,
-}
-
-/// What to write.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct OutputConfig {
-    /// Write `trajectory.csv` (default: `true`).
-    #[serde(default = "default_true")]
-    pub trajectory_csv: bool,
-    /// File stem of the contest workbook, e.g. `"result1"` (default: none).
-    #[serde(default)]
-    pub xlsx: Option<String>,
-    /// Label language of the workbook (default: `En`; `--labels` overrides).
-    #[serde(default)]
-    pub labels: Labels,
-    /// Decimals of the numbers stored in the workbook (default: `Some(6)`,
-    /// the contest template's, a micrometre; `None` stores full double
-    /// precision, as `trajectory.csv` has it to 12 decimals). Values are
-    /// rounded to this many decimals and shown with six.
-    #[serde(default = "default_xlsx_decimals")]
-    pub xlsx_decimals: Option<u8>,
-    /// Draw pictures in this format, `Svg` or `Png`: the dragon at the start
-    /// and at the end or first contact, trajectories and speeds (default: none).
-    #[serde(default)]
-    pub pictures: Option<ImageFormat>,
-    /// Write `animation.html`, a self-contained page that plays the run
-    /// (default: `false`).
-    #[serde(default)]
-    pub animation: bool,
-}
-
-fn default_true() -> bool {
-    true
-}
-
-fn default_xlsx_decimals() -> Option<u8> {
-    Some(6)
-}
-
-impl Default for OutputConfig {
-    fn default() -> Self {
-        Self {
-            trajectory_csv: true,
-            xlsx: None,
-            labels: Labels::En,
-            xlsx_decimals: default_xlsx_decimals(),
-            pictures: None,
-            animation: false,
-        }
-    }
 }

@@ -11,10 +11,9 @@ mod overrides;
 mod source;
 mod validate;
 
-pub use self::checked::{Scene, SceneError, Study};
+pub use self::checked::{Scene, SceneError, Study, TurnaroundPath};
 pub use self::config::{
-    DragonConfig, EngineConfig, EnginePreset, HeadConfig, HeadStart, Labels, OutputConfig, PathConfig, SceneConfig,
-    StudyConfig, TimeConfig,
+    DragonConfig, EngineConfig, EnginePreset, HeadConfig, HeadStart, PathConfig, SceneConfig, StudyConfig, TimeConfig,
 };
 pub use self::limits::{
     engine_steps, MAX_ENGINE_BOARD_STEPS, MAX_ENGINE_STEPS, MAX_PATH_SCALE, MAX_RK4_STEPS, MAX_SCENE_BYTES,
@@ -25,3 +24,6 @@ pub use self::locate::locate_field;
 pub use self::overrides::{apply_overrides, parse_set, Override, MAX_SWEEP_VALUES};
 pub use self::source::read_scene_file;
 pub use self::validate::{check_scene, MAX_BOARDS, MAX_SIZE, MAX_TABLE_CELLS, MIN_SIZE};
+/// The `outputs` section's types belong to the writers; re-exported here
+/// for scene code that names them.
+pub use crate::output::{Labels, OutputConfig};

@@ -3,7 +3,7 @@
 //! Test files include it with
 //! `#[path = "independent_crate/mod.rs"] mod independent_crate;`.
 
-use benchdragon::analytic::{AnalyticModel, HeadIntegrator, HeadMotion};
+use benchdragon::analytic::{AnalyticModel, HeadIntegrator, HeadMotion, HeadSpec};
 use benchdragon::dragon::DragonSpec;
 use benchdragon::path::Spiral;
 
@@ -15,11 +15,13 @@ pub fn with_coil_in<R>(pitch: f64, theta0: f64, t_end: f64, f: impl FnOnce(&Anal
     let dragon = DragonSpec::contest();
     let head = HeadMotion::new(
         &path,
-        path.q_of_theta(theta0),
-        1.0,
-        HeadIntegrator::ClosedForm,
-        0.0,
-        t_end,
+        HeadSpec {
+            q0: path.q_of_theta(theta0),
+            speed: 1.0,
+            integrator: HeadIntegrator::ClosedForm,
+            t_min: 0.0,
+            t_max: t_end,
+        },
     );
     f(&AnalyticModel::new(&path, &dragon, head))
 }

@@ -259,8 +259,8 @@ pub(crate) mod test_support {
 
     use crate::chain::ChainState;
     use crate::dragon::DragonSpec;
+    use crate::output::OutputConfig;
     use crate::output::Report;
-    use crate::scene::OutputConfig;
     use nalgebra::{Point2, Vector2};
 
     /// A dragon of a 3.41 m head and `n - 1` boards of 2.2 m.
@@ -304,7 +304,8 @@ pub(crate) mod test_support {
             states,
             rows: Vec::new(),
             contact: None,
-            figures: Vec::new(),
+            figures: crate::output::StudyFigures::None,
+            engine: None,
             extra_files: Vec::new(),
             study_plot: None,
             outputs: OutputConfig::default(),

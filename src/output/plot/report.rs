@@ -87,7 +87,7 @@ fn sample_pictures(
                 path,
                 title: Some(title),
                 // The report numbers boards from 1.
-                highlight: Some((c.boards.0.saturating_sub(1), c.boards.1.saturating_sub(1))),
+                highlight: Some(c.boards),
                 ..DragonPicture::new(&report.dragon, &c.state)
             },
         ),
@@ -138,7 +138,7 @@ mod tests {
         let state = report.states[2].clone();
         report.contact = Some(ContactReport {
             time: state.t,
-            boards: (1, 9),
+            boards: (0, 8),
             state,
         });
         let files = report_pictures(&report, None, ImageFormat::Svg).unwrap();

@@ -7,16 +7,19 @@
 mod dragon;
 mod engine;
 mod path;
+mod study;
 
-use super::checked::{invalid, turn_field, Scene, SceneError, Study};
+use super::checked::{invalid, turn_field, Scene, SceneError};
+use crate::dragon::DragonSpec;
 use crate::motion::HeadIntegrator;
+use crate::output::OutputConfig;
 use crate::path::{self as formations, Path};
 use crate::path::{SCurve, TurnaroundError, TurnaroundSpec, MAX_RADIUS_RATIO};
-use crate::scene::config::{HeadStart, PathConfig, SceneConfig, StudyConfig};
+use crate::scene::config::{PathConfig, SceneConfig, TimeConfig};
 use crate::scene::limits::{self, Problem};
-use crate::studies::{MinPitchOptions, ShorteningOptions, SpeedLimitOptions};
 use std::fmt;
 use std::path::Path as FsPath;
+use std::sync::Arc;
 
 /// Largest number of samples × handles a scene may ask for (each cell
 /// holds about 50 bytes of state and 50 bytes of CSV).
@@ -71,167 +74,25 @@ impl Checker<'_> {
     fn scene(&self, c: SceneConfig) -> Result<Scene, SceneError> {
         let dragon = self.dragon(&c.dragon)?;
         let scurve = self.scurve(&c.path)?;
-        let path: Box<dyn Path> = match &scurve {
-            Some(sc) => Box::new(sc.path().map_err(|e| self.turnaround_err(&e))?),
-            None => self.path(&c.path)?,
+        let turnaround = match &scurve {
+            Some(sc) => Some(Arc::new(sc.path().map_err(|e| self.turnaround_err(&e))?)),
+            None => None,
+        };
+        let path: Arc<dyn Path> = match &turnaround {
+            Some(p) => p.clone(),
+            None => Arc::from(self.path(&c.path)?),
         };
         let speed = self.num("head.speed", c.head.speed, c.head.speed > 0.0, "must be > 0 m/s")?;
         let head_q0 = self.head_start(&c.path, path.as_ref(), &dragon, c.head.start)?;
-        let t = &c.time;
-        let start = self.num("time.start", t.start, true, "")?;
-        let end = self.num("time.end", t.end, t.end >= t.start, "must not be before time.start")?;
-        let step = self.num("time.step", t.step, t.step > 0.0, "must be > 0 s")?;
-        let count = ((end - start) / step + 1e-9).floor() + 1.0;
-        if count * dragon.handle_count() as f64 > MAX_TABLE_CELLS as f64 {
-            return Err(self.err(
-                "time.step",
-                format!(
-                    "{count} samples × {} handles exceeds the limit of {MAX_TABLE_CELLS} table cells",
-                    dragon.handle_count()
-                ),
-            ));
-        }
-        let mut times: Vec<f64> = (0..count as usize).map(|k| start + k as f64 * step).collect();
-        if times.last().is_some_and(|&l| end - l > 1e-9 * step) {
-            times.push(end);
-        }
+        let times = self.times(&c.time, &dragon)?;
+        let (start, end) = (c.time.start, c.time.end);
         if let HeadIntegrator::Rk4 { step: h } = c.head.integrator {
             self.num("head.integrator", h, h > 0.0, "the RK4 step must be > 0 s")?;
             self.limit(limits::rk4_steps(h, start, end))?;
         }
         self.limit(limits::precision(path.as_ref(), &dragon, head_q0, speed, start, end))?;
-        let handles = |given: &Option<Vec<usize>>, field: &str| -> Result<Vec<usize>, SceneError> {
-            let n = dragon.handle_count();
-            let list = given.clone().unwrap_or_else(|| {
-                let mut v: Vec<usize> = [0, 1, 51, 101, 151, 201].into_iter().filter(|&h| h < n - 1).collect();
-                v.push(n - 1);
-                v
-            });
-            if let Some(&bad) = list.iter().find(|&&h| h >= n) {
-                return Err(self.err(
-                    field,
-                    format!("handle {bad} does not exist: the dragon has handles 0..={}", n - 1),
-                ));
-            }
-            Ok(list)
-        };
-        let study = match &c.study {
-            StudyConfig::Trajectory {
-                report_times,
-                report_handles,
-                allow_overlap,
-            } => Study::Trajectory {
-                report_times: self.report_times(report_times, start, end)?,
-                report_handles: handles(report_handles, "study.report_handles")?,
-                allow_overlap: *allow_overlap,
-            },
-            StudyConfig::FirstContact { report_handles } => Study::FirstContact {
-                report_handles: handles(report_handles, "study.report_handles")?,
-            },
-            StudyConfig::MinPitch {
-                circle_radius,
-                scan,
-                scan_step,
-                tolerance,
-            } => {
-                let PathConfig::Spiral { .. } = c.path else {
-                    return Err(self.err("study", "MinPitch searches the pitch of a Spiral path"));
-                };
-                let r = self.size("study.circle_radius", *circle_radius, false, "the circle radius")?;
-                self.size("study.scan", scan.0, false, "the scan's start")?;
-                self.size("study.scan", scan.1, false, "the scan's end")?;
-                let lo = self.num("study.scan", scan.0, scan.0 > 0.0, "the scan must start above 0 m")?;
-                let hi = self.num("study.scan", scan.1, scan.1 > lo, "the scan must end above its start")?;
-                let step = self.num("study.scan_step", *scan_step, *scan_step > 0.0, "must be > 0 m")?;
-                if (hi - lo) / step > 10_000.0 {
-                    return Err(self.err("study.scan_step", "more than 10,000 scan points; take a larger step"));
-                }
-                let tol = self.num("study.tolerance", *tolerance, *tolerance > 0.0, "must be > 0 m")?;
-                let start_theta = match c.head.start {
-                    HeadStart::Turn(n) => 2.0 * std::f64::consts::PI * n,
-                    HeadStart::Theta(th) => th,
-                    _ => return Err(self.err("head.start", "MinPitch needs the start as Turn(n) or Theta(θ)")),
-                };
-                Study::MinPitch {
-                    options: MinPitchOptions {
-                        circle_radius: r,
-                        start_theta,
-                        scan: (lo, hi),
-                        scan_step: step,
-                        pitch_tol: tol,
-                        ..MinPitchOptions::default()
-                    },
-                }
-            }
-            StudyConfig::Turnaround {
-                report_times,
-                report_handles,
-                ratios,
-                entry_radii,
-                allow_overlap,
-            } => {
-                let Some(sc) = &scurve else {
-                    return Err(self.err("study", "the Turnaround study needs a Turnaround path"));
-                };
-                let report_times = self.report_times(report_times, start, end)?;
-                for &k in ratios {
-                    self.ratio("study.ratios", k)?;
-                }
-                for &r in entry_radii {
-                    self.size("study.entry_radii", r, false, "an entry radius")?;
-                }
-                let shortening = (!ratios.is_empty()).then(|| ShorteningOptions {
-                    pitch: sc.spec.pitch,
-                    circle_radius: sc.spec.circle_radius,
-                    ratios: ratios.clone(),
-                    entry_radii: if entry_radii.is_empty() {
-                        vec![sc.spec.circle_radius]
-                    } else {
-                        entry_radii.clone()
-                    },
-                    ..ShorteningOptions::default()
-                });
-                Study::Turnaround {
-                    report_times,
-                    report_handles: handles(report_handles, "study.report_handles")?,
-                    shortening,
-                    allow_overlap: *allow_overlap,
-                }
-            }
-            StudyConfig::MaxHeadSpeed { speed_limit } => {
-                if scurve.is_none() {
-                    return Err(self.err("study", "the MaxHeadSpeed study needs a Turnaround path"));
-                }
-                let limit = self.num("study.speed_limit", *speed_limit, *speed_limit > 0.0, "must be > 0 m/s")?;
-                Study::MaxHeadSpeed {
-                    options: SpeedLimitOptions {
-                        speed_limit: limit,
-                        ..SpeedLimitOptions::default()
-                    },
-                }
-            }
-        };
-        if let Some(x) = &c.outputs.xlsx {
-            if x.is_empty() || x.contains(['/', '\\']) || x.starts_with('.') {
-                return Err(self.err(
-                    "outputs.xlsx",
-                    format!("must be a plain file stem such as \"result1\", got {x:?}"),
-                ));
-            }
-            self.limit(limits::xlsx_columns(times.len()))?;
-        }
-        if let Some(d) = c.outputs.xlsx_decimals {
-            if d > limits::MAX_XLSX_DECIMALS {
-                return Err(self.err(
-                    "outputs.xlsx_decimals",
-                    format!(
-                        "{d} decimals is more than a double holds for metres (at most {}); \
-                         use None for full precision",
-                        limits::MAX_XLSX_DECIMALS
-                    ),
-                ));
-            }
-        }
+        let study = self.study(&c, &dragon, scurve.as_ref(), turnaround.as_ref(), (start, end))?;
+        self.outputs(&c.outputs, times.len())?;
         let stem = FsPath::new(self.file)
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
@@ -254,6 +115,56 @@ impl Checker<'_> {
             scurve,
             turn_field: turn_field(&c.path),
         })
+    }
+
+    /// The sample times of the time span: `start`, every `step`, and `end`;
+    /// at most [`MAX_TABLE_CELLS`] samples × handles.
+    fn times(&self, t: &TimeConfig, dragon: &DragonSpec) -> Result<Vec<f64>, SceneError> {
+        let start = self.num("time.start", t.start, true, "")?;
+        let end = self.num("time.end", t.end, t.end >= t.start, "must not be before time.start")?;
+        let step = self.num("time.step", t.step, t.step > 0.0, "must be > 0 s")?;
+        let count = ((end - start) / step + 1e-9).floor() + 1.0;
+        if count * dragon.handle_count() as f64 > MAX_TABLE_CELLS as f64 {
+            return Err(self.err(
+                "time.step",
+                format!(
+                    "{count} samples × {} handles exceeds the limit of {MAX_TABLE_CELLS} table cells",
+                    dragon.handle_count()
+                ),
+            ));
+        }
+        let mut times: Vec<f64> = (0..count as usize).map(|k| start + k as f64 * step).collect();
+        if times.last().is_some_and(|&l| end - l > 1e-9 * step) {
+            times.push(end);
+        }
+        Ok(times)
+    }
+
+    /// The `outputs` section: a plain workbook stem, within the workbook's
+    /// columns for `samples` samples, and decimals a double holds.
+    fn outputs(&self, o: &OutputConfig, samples: usize) -> Result<(), SceneError> {
+        if let Some(x) = &o.xlsx {
+            if x.is_empty() || x.contains(['/', '\\']) || x.starts_with('.') {
+                return Err(self.err(
+                    "outputs.xlsx",
+                    format!("must be a plain file stem such as \"result1\", got {x:?}"),
+                ));
+            }
+            self.limit(limits::xlsx_columns(samples))?;
+        }
+        if let Some(d) = o.xlsx_decimals {
+            if d > limits::MAX_XLSX_DECIMALS {
+                return Err(self.err(
+                    "outputs.xlsx_decimals",
+                    format!(
+                        "{d} decimals is more than a double holds for metres (at most {}); \
+                         use None for full precision",
+                        limits::MAX_XLSX_DECIMALS
+                    ),
+                ));
+            }
+        }
+        Ok(())
     }
 
     /// The S-curve of a `Turnaround` path (checked), or `None`.

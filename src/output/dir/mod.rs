@@ -34,8 +34,14 @@
 //! can kill the process there (`tests/issue_010_files.rs`). It changes no
 //! output.
 
-use super::{contact_workbook, summary_json, trajectory_csv, trajectory_workbook, Report};
-use crate::scene::Labels;
+mod lock;
+mod names;
+mod swap;
+
+use self::lock::lock;
+pub(super) use self::names::kind;
+pub use self::names::{check_name, check_out_folder};
+use self::swap::{check_replaceable, recover, swap_in};
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
@@ -103,107 +109,11 @@ pub enum OutputError {
     Xlsx(#[from] rust_xlsxwriter::XlsxError),
 }
 
-pub(super) fn io(path: &Path) -> impl FnOnce(std::io::Error) -> OutputError + '_ {
+pub(in crate::output) fn io(path: &Path) -> impl FnOnce(std::io::Error) -> OutputError + '_ {
     move |error| OutputError::Io {
         path: path.to_path_buf(),
         error,
     }
-}
-
-/// The files of a report as (name, bytes): `trajectory.csv`, the workbook,
-/// the study's own files and `summary.json`. The table and the workbook,
-/// the two large ones, are made at the same time on two cores.
-pub fn report_files(report: &Report, labels: Labels) -> Result<Vec<(String, Vec<u8>)>, OutputError> {
-    let (csv, workbook) = rayon::join(
-        || report.outputs.trajectory_csv.then(|| trajectory_csv(report)),
-        || {
-            report.outputs.xlsx.as_ref().map(|stem| {
-                let bytes = match &report.contact {
-                    Some(c) => contact_workbook(&report.dragon, &c.state, labels, report.outputs.xlsx_decimals),
-                    None => trajectory_workbook(report, labels),
-                };
-                bytes.map(|b| (format!("{stem}.xlsx"), b))
-            })
-        },
-    );
-    let mut files = Vec::new();
-    if let Some(csv) = csv {
-        files.push(("trajectory.csv".to_string(), csv));
-    }
-    if let Some(workbook) = workbook {
-        files.push(workbook?);
-    }
-    files.extend(report.extra_files.iter().cloned());
-    let mut json = serde_json::to_vec_pretty(&summary_json(report)).expect("JSON values always serialise");
-    json.push(b'\n');
-    files.push(("summary.json".to_string(), json));
-    Ok(files)
-}
-
-/// Checks that `name` can be an output folder or file name of its own:
-/// see the module doc. Costs nothing; call it before any work.
-pub fn check_name(name: &str) -> Result<(), OutputError> {
-    let why = if name.is_empty() {
-        Some("is empty".to_string())
-    } else if name == "." || name == ".." {
-        Some("is `.` or `..`, which name the folder itself or its parent".to_string())
-    } else if name.starts_with('.') {
-        Some("starts with `.`: hidden names are kept for the tool's temporary folders".to_string())
-    } else if name.contains(['/', '\\']) {
-        Some("contains a path separator (`/` or `\\`)".to_string())
-    } else if name.contains('\0') {
-        Some("contains a NUL character".to_string())
-    } else if name.len() > MAX_NAME_BYTES {
-        Some(format!(
-            "is {} bytes long; at most {MAX_NAME_BYTES} (file systems allow 255, and the temporary \
-             folder adds to it)",
-            name.len()
-        ))
-    } else {
-        None
-    };
-    match why {
-        Some(why) => Err(OutputError::BadName {
-            name: name.to_string(),
-            why,
-        }),
-        None => Ok(()),
-    }
-}
-
-/// Checks that `out` is a folder or can be made one (it is not a file, and
-/// nothing on the way to it is a file). Costs a few `stat`s; call it before
-/// any work.
-pub fn check_out_folder(out: &Path) -> Result<(), OutputError> {
-    let mut p = Some(out);
-    while let Some(dir) = p {
-        if dir.as_os_str().is_empty() {
-            break;
-        }
-        match std::fs::metadata(dir) {
-            Ok(m) if m.is_dir() => return Ok(()),
-            Ok(_) => {
-                return Err(OutputError::NotAFolder {
-                    path: dir.to_path_buf(),
-                    why: if dir == out {
-                        "is a file, not a folder; give --out a folder (it is made if missing)".to_string()
-                    } else {
-                        format!("is a file, so the output folder {} cannot be made", out.display())
-                    },
-                })
-            }
-            Err(e)
-                if matches!(
-                    e.kind(),
-                    std::io::ErrorKind::NotFound | std::io::ErrorKind::NotADirectory
-                ) =>
-            {
-                p = dir.parent()
-            }
-            Err(e) => return Err(io(dir)(e)),
-        }
-    }
-    Ok(())
 }
 
 /// Writes `files` as the folder `out/<name>`, replacing an older one.
@@ -277,7 +187,7 @@ pub fn write_reports(out: &Path, reports: &[ReportFolder]) -> Result<Vec<PathBuf
 
 /// Sleeps for `BENCHDRAGON_TEST_PAUSE_BEFORE_SWAP_MS` (the module doc's
 /// test hook), if set.
-fn test_pause() {
+pub(super) fn test_pause() {
     if let Some(ms) = std::env::var("BENCHDRAGON_TEST_PAUSE_BEFORE_SWAP_MS")
         .ok()
         .and_then(|v| v.parse::<u64>().ok())
@@ -286,211 +196,10 @@ fn test_pause() {
     }
 }
 
-/// Puts the complete folder `tmp` at `dest`, in one step where the file
-/// system can (and `try_exchange`: false only in tests of the fallback),
-/// and removes what was there.
-fn swap_in(out: &Path, name: &str, tmp: tempfile::TempDir, dest: &Path, try_exchange: bool) -> Result<(), OutputError> {
-    let exists = dest.symlink_metadata().is_ok();
-    if exists && try_exchange && exchange(tmp.path(), dest).map_err(io(dest))? {
-        test_pause();
-        // `tmp` now holds the old folder; dropping it removes it.
-        return tmp.close().map_err(io(dest));
-    }
-    let new = tmp.keep();
-    let aside = if exists {
-        // An empty folder of a fresh name to rename the old one over.
-        let aside = tempfile::Builder::new()
-            .prefix(&format!(".{name}.old-"))
-            .tempdir_in(out)
-            .map_err(io(out))?
-            .keep();
-        std::fs::rename(dest, &aside).map_err(io(dest))?;
-        test_pause();
-        Some(aside)
-    } else {
-        None
-    };
-    std::fs::rename(&new, dest).map_err(io(dest))?;
-    if let Some(old) = aside {
-        test_pause();
-        std::fs::remove_dir_all(&old).map_err(io(&old))?;
-    }
-    Ok(())
-}
-
-/// Swaps `a` and `dest` in one step; `Ok(false)` where the system or the
-/// file system cannot.
-#[cfg(any(target_os = "linux", target_os = "android", target_os = "macos", target_os = "ios"))]
-fn exchange(a: &Path, dest: &Path) -> std::io::Result<bool> {
-    use rustix::fs::{renameat_with, RenameFlags, CWD};
-    match renameat_with(CWD, a, CWD, dest, RenameFlags::EXCHANGE) {
-        Ok(()) => Ok(true),
-        Err(e)
-            if [
-                rustix::io::Errno::INVAL,
-                rustix::io::Errno::NOSYS,
-                rustix::io::Errno::NOTSUP,
-            ]
-            .contains(&e) =>
-        {
-            Ok(false)
-        }
-        Err(e) => Err(e.into()),
-    }
-}
-
-/// Swaps `a` and `dest` in one step; `Ok(false)` where the system or the
-/// file system cannot.
-#[cfg(not(any(target_os = "linux", target_os = "android", target_os = "macos", target_os = "ios")))]
-fn exchange(_a: &Path, _dest: &Path) -> std::io::Result<bool> {
-    Ok(false)
-}
-
-/// An existing `dest` must be a real folder holding only regular files
-/// (what this tool writes); anything else is refused.
-fn check_replaceable(dest: &Path) -> Result<(), OutputError> {
-    let meta = match dest.symlink_metadata() {
-        Ok(m) => m,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
-        Err(e) => return Err(io(dest)(e)),
-    };
-    let not_ours = |path: &Path, why: &str| OutputError::NotOurs {
-        path: path.to_path_buf(),
-        why: why.to_string(),
-    };
-    if !meta.is_dir() {
-        return Err(not_ours(dest, &format!("is {}, not an output folder", kind(&meta))));
-    }
-    for entry in std::fs::read_dir(dest).map_err(io(dest))? {
-        let entry = entry.map_err(io(dest))?;
-        let m = entry.path().symlink_metadata().map_err(io(&entry.path()))?;
-        if !m.is_file() {
-            return Err(not_ours(
-                &entry.path(),
-                &format!(
-                    "is {}; an output folder holds only regular files, so {} was not written by this tool",
-                    kind(&m),
-                    dest.display()
-                ),
-            ));
-        }
-    }
-    Ok(())
-}
-
-/// What a non-regular file is, for messages.
-pub(super) fn kind(m: &std::fs::Metadata) -> &'static str {
-    let t = m.file_type();
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::FileTypeExt as _;
-        if t.is_fifo() {
-            return "a FIFO";
-        }
-        if t.is_char_device() || t.is_block_device() {
-            return "a device";
-        }
-        if t.is_socket() {
-            return "a socket";
-        }
-    }
-    if t.is_symlink() {
-        "a symbolic link"
-    } else if t.is_dir() {
-        "a folder"
-    } else if t.is_file() {
-        "a regular file"
-    } else {
-        "not a regular file"
-    }
-}
-
-/// Cleans up after a killed run that wrote `<name>`: removes its
-/// temporary folders `.<name>.partial-*`; an old folder renamed aside
-/// (`.<name>.old-*`) is put back if `<name>` is missing, else removed.
-/// Runs under the lock, so no live run owns them.
-fn recover(out: &Path, name: &str) -> Result<(), OutputError> {
-    let mut partial = Vec::new();
-    let mut old = Vec::new();
-    for entry in std::fs::read_dir(out).map_err(io(out))? {
-        let entry = entry.map_err(io(out))?;
-        let file = entry.file_name();
-        let Some(file) = file.to_str() else { continue };
-        let Some(rest) = file.strip_prefix('.').and_then(|f| f.strip_prefix(name)) else {
-            continue;
-        };
-        let list = if rest.strip_prefix(".partial-").is_some_and(is_suffix) {
-            &mut partial
-        } else if rest.strip_prefix(".old-").is_some_and(is_suffix) {
-            &mut old
-        } else {
-            continue;
-        };
-        // Only real folders; never follow a link.
-        if entry.path().symlink_metadata().is_ok_and(|m| m.is_dir()) {
-            list.push(entry.path());
-        }
-    }
-    let dest = out.join(name);
-    for o in old {
-        if dest.symlink_metadata().is_err() {
-            std::fs::rename(&o, &dest).map_err(io(&o))?;
-        } else {
-            std::fs::remove_dir_all(&o).map_err(io(&o))?;
-        }
-    }
-    for p in partial {
-        std::fs::remove_dir_all(&p).map_err(io(&p))?;
-    }
-    Ok(())
-}
-
-/// The random part tempfile appends: 6 ASCII letters or digits.
-fn is_suffix(s: &str) -> bool {
-    s.len() == 6 && s.bytes().all(|b| b.is_ascii_alphanumeric())
-}
-
-/// The advisory lock on `out`, held until dropped; waits up to `wait` for
-/// another holder.
-#[cfg(unix)]
-fn lock(out: &Path, wait: Duration) -> Result<std::fs::File, OutputError> {
-    use rustix::fs::{flock, FlockOperation};
-    use std::os::unix::fs::OpenOptionsExt as _;
-    let path = out.join(LOCK_FILE);
-    let file = std::fs::OpenOptions::new()
-        .create(true)
-        .truncate(false)
-        .write(true)
-        .custom_flags(rustix::fs::OFlags::NOFOLLOW.bits() as i32)
-        .open(&path)
-        .map_err(io(&path))?;
-    let until = std::time::Instant::now() + wait;
-    loop {
-        match flock(&file, FlockOperation::NonBlockingLockExclusive) {
-            Ok(()) => return Ok(file),
-            Err(rustix::io::Errno::WOULDBLOCK) if std::time::Instant::now() < until => {
-                std::thread::sleep(Duration::from_millis(20));
-            }
-            Err(rustix::io::Errno::WOULDBLOCK) => {
-                return Err(OutputError::Locked {
-                    path: out.to_path_buf(),
-                })
-            }
-            Err(e) => return Err(io(&path)(e.into())),
-        }
-    }
-}
-
-/// No advisory lock where `flock` is missing: runs into one folder must not
-/// overlap there.
-#[cfg(not(unix))]
-fn lock(_out: &Path, _wait: Duration) -> Result<(), OutputError> {
-    Ok(())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::time::Duration;
 
     fn files(tag: &str) -> Vec<(String, Vec<u8>)> {
         vec![

@@ -1,0 +1,200 @@
+//! A scene run by the analytic model: one function per study, each filling
+//! the report's samples, rows, typed figures and the study's own files and
+//! pictures.
+
+use super::checks::{check_chain, check_continuous, check_start_clear};
+use super::errors::{model_error, study_error};
+use super::report::{new_report, rows_at};
+use super::{head_motion, pictures, scurve_figures};
+use crate::analytic::{first_contact, AnalyticModel, ContactOptions};
+use crate::output::{
+    scan_csv, ClearanceFigures, ContactReport, GridPeak, MaxHeadSpeedFigures, MinPitchFigures, Report, ScanRow,
+    ShorteningFigures, StudyFigures, TurnaroundFigures,
+};
+use crate::path::CompositePath;
+use crate::scene::{Scene, SceneError, Study};
+use crate::studies::{
+    max_head_speed, min_pitch, shortening_study, Clearance, MinPitchOptions, ShorteningOptions, SpeedLimitOptions,
+    SpeedLimitResult,
+};
+use crate::units::Second;
+
+/// Runs `scene` with the analytic model.
+pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
+    let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head_motion(scene));
+    // The dragon must fit behind its start, clear of itself, before
+    // anything else.
+    let start = model.state(scene.times[0]).map_err(|e| model_error(scene, e))?;
+    check_start_clear(scene, &model, &start)?;
+    let mut report = new_report(scene, "analytic");
+    match &scene.study {
+        Study::Trajectory { report_times, .. } => trajectory(scene, &model, report_times, &mut report)?,
+        Study::Turnaround {
+            report_times,
+            shortening,
+            ..
+        } => {
+            trajectory(scene, &model, report_times, &mut report)?;
+            turnaround(scene, shortening.as_ref(), &mut report)?;
+        }
+        Study::MinPitch { options } => min_pitch_study(scene, options, &mut report)?,
+        Study::MaxHeadSpeed { options, path } => speed_limit(scene, &path.0, options, &mut report)?,
+        Study::FirstContact { .. } => contact(scene, &model, &mut report)?,
+    }
+    for st in report.states.iter().chain(report.contact.as_ref().map(|c| &c.state)) {
+        check_chain(scene, st)?;
+    }
+    check_continuous(scene, &model, &report.states)?;
+    Ok(report)
+}
+
+/// Every sample, and the rows at the report times.
+fn trajectory(
+    scene: &Scene,
+    model: &AnalyticModel<'_>,
+    report_times: &[Second],
+    report: &mut Report,
+) -> Result<(), SceneError> {
+    report.states = model.trajectory(&scene.times).map_err(|e| model_error(scene, e))?;
+    for &t in report_times {
+        let st = model.state(t).map_err(|e| model_error(scene, e))?;
+        report.rows.extend(rows_at(scene, &st));
+    }
+    Ok(())
+}
+
+/// Question 4: the S-curve's figures and, when asked, the shortening study.
+fn turnaround(scene: &Scene, shortening: Option<&ShorteningOptions>, report: &mut Report) -> Result<(), SceneError> {
+    let mut figures = TurnaroundFigures {
+        scurve: scurve_figures(scene),
+        shortening: None,
+        length_spread_over_ratio: None,
+        conclusion: None,
+    };
+    let mut study_done = None;
+    if let Some(opts) = shortening {
+        let study = shortening_study(&scene.dragon, opts).map_err(|e| study_error(scene, e))?;
+        figures.shortening = Some(
+            study
+                .rows
+                .iter()
+                .map(|r| ShorteningFigures {
+                    ratio: r.ratio,
+                    entry_radius: r.entry_radius,
+                    radii: r.radii,
+                    length: r.length,
+                    fits_circle: r.fits_circle,
+                    collision_free: r.collision_free,
+                    traversable: r.traversable,
+                    min_gap: r.min_gap.map(|g| g.0),
+                })
+                .collect(),
+        );
+        figures.length_spread_over_ratio = Some(study.length_spread_over_ratio);
+        figures.conclusion = Some(study.conclusion.clone());
+        let mut md = study.markdown();
+        md.push_str(&format!("\n{}\n", study.conclusion));
+        report.extra_files.push(("shortening.md".into(), md.into_bytes()));
+        study_done = Some(study);
+    }
+    report.figures = StudyFigures::Turnaround(figures);
+    report.study_plot = pictures::turnaround_plot(scene, &report.states, study_done.as_ref())?;
+    Ok(())
+}
+
+/// A clearance as the writers show it.
+fn clearance_figures(c: &Clearance) -> ClearanceFigures {
+    ClearanceFigures {
+        pitch: c.pitch,
+        min_gap: c.min_gap,
+        time: c.time,
+        boards: c.boards,
+        head_radius: c.head_radius,
+    }
+}
+
+/// Question 3: the minimum pitch, its scan (`scan.csv`) and pictures.
+fn min_pitch_study(scene: &Scene, options: &MinPitchOptions, report: &mut Report) -> Result<(), SceneError> {
+    let r = min_pitch(&scene.dragon, options).map_err(|e| study_error(scene, e))?;
+    let scan: Vec<ScanRow> = r
+        .scan
+        .iter()
+        .map(|c| ScanRow {
+            clearance: clearance_figures(c),
+            feasible: c.feasible(),
+        })
+        .collect();
+    report
+        .extra_files
+        .push(("scan.csv".into(), scan_csv(&scan).into_bytes()));
+    report.figures = StudyFigures::MinPitch(MinPitchFigures {
+        min_pitch: r.min_pitch,
+        monotone: r.monotone,
+        critical: clearance_figures(&r.critical),
+        scan_range: [options.scan.0, options.scan.1, options.scan_step],
+        scan,
+    });
+    report.study_plot = Some(pictures::min_pitch_plot(scene, options, &r)?);
+    Ok(())
+}
+
+/// The analytic speed-limit study of a `MaxHeadSpeed` scene on its S-curve path.
+pub(super) fn speed_limit_result(
+    scene: &Scene,
+    path: &CompositePath,
+    options: &SpeedLimitOptions,
+) -> Result<SpeedLimitResult, SceneError> {
+    let length = scene.scurve.as_ref().map_or(0.0, |sc| sc.length());
+    max_head_speed(path, length, &scene.dragon, options).map_err(|e| study_error(scene, e))
+}
+
+/// Question 5: the largest constant head speed and its picture.
+fn speed_limit(
+    scene: &Scene,
+    path: &CompositePath,
+    options: &SpeedLimitOptions,
+    report: &mut Report,
+) -> Result<(), SceneError> {
+    let r = speed_limit_result(scene, path, options)?;
+    report.figures = StudyFigures::MaxHeadSpeed(MaxHeadSpeedFigures {
+        scurve: scurve_figures(scene),
+        max_head_speed: r.max_head_speed,
+        peak_time: r.peak_time,
+        peak_handle: r.peak_handle,
+        peak_handles: r.peak_handles,
+        peak_speed_ratio: r.peak_ratio,
+        peak_time_at_unit_speed: r.peak_time_unit_speed,
+        grid_peak: GridPeak {
+            ratio: r.grid_peak.0,
+            time: r.grid_peak.1,
+            handle: r.grid_peak.2,
+        },
+        speed_limit: options.speed_limit,
+    });
+    report.study_plot = Some(pictures::speed_limit_plot(scene, path, options, &r)?);
+    Ok(())
+}
+
+/// Question 2: the first contact, the samples before it and the state at it.
+fn contact(scene: &Scene, model: &AnalyticModel<'_>, report: &mut Report) -> Result<(), SceneError> {
+    let t_max = scene.t_end;
+    let opts = ContactOptions {
+        t_start: scene.times[0],
+        t_end: t_max,
+        ..ContactOptions::default()
+    };
+    let contact = first_contact(model, opts).map_err(|e| model_error(scene, e))?;
+    let t_stop = contact.as_ref().map_or(t_max, |c| c.time);
+    let times: Vec<f64> = scene.times.iter().copied().filter(|&t| t < t_stop).collect();
+    report.states = model.trajectory(&times).map_err(|e| model_error(scene, e))?;
+    if let Some(c) = contact {
+        report.rows.extend(rows_at(scene, &c.state));
+        report.states.push(c.state.clone());
+        report.contact = Some(ContactReport {
+            time: c.time,
+            boards: c.boards,
+            state: c.state,
+        });
+    }
+    Ok(())
+}

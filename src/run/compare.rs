@@ -1,0 +1,92 @@
+//! A scene run by both models on the same samples, and what `compare`
+//! reports of it.
+
+use super::{run_analytic, run_engine_with_progress, EngineFigures};
+use crate::cancel::CancelToken;
+use crate::compare::{compare_states, locate, Comparison};
+use crate::output::{CompareSummary, CompareSweeps, Report, StudyFigures};
+use crate::scene::{Scene, SceneError};
+
+/// Both models' runs of a scene and how far apart they are.
+#[derive(Clone, Debug)]
+pub struct SceneComparison {
+    /// The analytic run.
+    pub analytic: Report,
+    /// The engine run.
+    pub engine: Report,
+    /// The engine's health figures.
+    pub engine_figures: EngineFigures,
+    /// Every compared instant and handle.
+    pub comparison: Comparison,
+    /// The summary `compare` writes and prints.
+    pub summary: CompareSummary,
+}
+
+/// Runs `scene` with both models (the engine reporting progress and
+/// stopping when `cancel` is cancelled) and compares them at the instants
+/// both runs hold.
+pub fn compare_scene(
+    scene: &Scene,
+    progress: &dyn Fn(f64),
+    cancel: &CancelToken,
+) -> Result<SceneComparison, SceneError> {
+    let analytic = run_analytic(scene)?;
+    let (engine, figures) = run_engine_with_progress(scene, progress, cancel)?;
+    let (a, e): (Vec<_>, Vec<_>) = analytic
+        .states
+        .iter()
+        .filter_map(|a| {
+            engine
+                .states
+                .iter()
+                .find(|e| (e.t - a.t).abs() < 1e-9)
+                .map(|e| (a.clone(), e.clone()))
+        })
+        .unzip();
+    let c = compare_states(&a, &e);
+    let path = scene.path.as_ref();
+    let pitch_check = match &engine.figures {
+        StudyFigures::EngineMinPitch(f) => Some(f),
+        _ => None,
+    };
+    let engine_peak = match &engine.figures {
+        StudyFigures::EngineMaxHeadSpeed(f) => Some(f),
+        _ => None,
+    };
+    let summary = CompareSummary {
+        scene: scene.stem.clone(),
+        study: scene.study.kind(),
+        samples: c.per_time.len(),
+        max_position_error: c.max_position_error,
+        rms_position_error: c.rms_position_error,
+        max_speed_error: c.max_speed_error,
+        max_position_error_at: c.worst_position.and_then(|r| locate(path, &a, &r, r.position_error)),
+        max_speed_error_at: c.worst_speed.and_then(|r| locate(path, &a, &r, r.speed_error.abs())),
+        engine_sweeps: CompareSweeps {
+            raised_steps: figures.sweeps.raised_steps,
+            raises: figures.sweeps.raises,
+            max_per_substep: figures.sweeps.max_used,
+        },
+        max_joint_error: figures.max_joint_error,
+        max_path_error: figures.max_path_error,
+        engine_steps: figures.steps,
+        engine_step_hz: scene.engine.step_hz,
+        analytic_min_pitch: analytic.figures.min_pitch(),
+        engine_min_pitch_check: pitch_check.into(),
+        analytic_max_head_speed: analytic.figures.max_head_speed(),
+        engine_max_head_speed: engine.figures.max_head_speed(),
+        engine_peak_speed_ratio: engine_peak.map(|f| f.peak_speed_ratio),
+        engine_peak_handle: engine_peak.map(|f| f.peak_handle),
+        analytic_collision_time: analytic.contact.as_ref().map(|c| c.time),
+        engine_collision_time: engine.contact.as_ref().map(|c| c.time),
+        analytic_colliding_boards: analytic.contact.as_ref().map(|c| c.boards),
+        engine_colliding_boards: engine.contact.as_ref().map(|c| c.boards),
+    };
+    Ok(SceneComparison {
+        analytic,
+        engine,
+        engine_figures: figures,
+        comparison: c,
+        summary,
+    })
+}

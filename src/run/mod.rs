@@ -1,0 +1,63 @@
+//! Runs a checked [`Scene`] and gathers a [`Report`] for the writers: the
+//! analytic model (`analytic.rs`), the engine model (`engine.rs`), the
+//! checks every run makes (`checks.rs`), and failures told in the scene's
+//! terms, against the field that caused them (`errors.rs`).
+//!
+//! [`Report`]: crate::output::Report
+
+use crate::analytic::{HeadMotion, HeadSpec};
+use crate::output::SCurveFigures;
+use crate::scene::Scene;
+
+mod analytic;
+mod checks;
+mod compare;
+mod engine;
+mod errors;
+mod pictures;
+mod report;
+
+pub use self::analytic::run_analytic;
+pub use self::checks::{check_chain, check_continuous, check_start_clear, CHORD_TOLERANCE};
+pub use self::compare::{compare_scene, SceneComparison};
+pub use self::engine::{check_engine_cost, run_engine, run_engine_with_progress, EngineFigures};
+pub use self::errors::{continuity_error, engine_error, model_error, study_error};
+pub use self::report::{new_report, rows_at};
+
+/// The scene's head motion over its time span (both models use it).
+pub fn head_motion(scene: &Scene) -> HeadMotion {
+    HeadMotion::new(
+        scene.path.as_ref(),
+        HeadSpec {
+            q0: scene.head_q0,
+            speed: scene.head_speed,
+            integrator: scene.integrator,
+            t_min: scene.times[0],
+            t_max: scene.t_end,
+        },
+    )
+}
+
+/// The state of every handle of `scene` at time `t` (s), by the analytic
+/// model.
+pub fn state_at(scene: &Scene, t: crate::units::Second) -> Result<crate::chain::ChainState, crate::scene::SceneError> {
+    let model = crate::analytic::AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head_motion(scene));
+    model.state(t).map_err(|e| model_error(scene, e))
+}
+
+/// The S-curve's figures (length, radii, centres, tangent points), for a
+/// scene on a turnaround.
+fn scurve_figures(scene: &Scene) -> Option<SCurveFigures> {
+    let sc = scene.scurve.as_ref()?;
+    let pt = |p: nalgebra::Point2<f64>| [p.x, p.y];
+    let [c1, c2] = sc.centres();
+    Some(SCurveFigures {
+        turnaround_length: sc.length(),
+        arc_radii: sc.radii(),
+        arc_lengths: sc.arc_lengths(),
+        arc_centres: [pt(c1), pt(c2)],
+        entry_point: pt(sc.entry),
+        arcs_tangent_point: pt(sc.tangent_point),
+        exit_point: pt(sc.exit),
+    })
+}

@@ -1,0 +1,178 @@
+//! The `study` section: which question a scene asks and its settings,
+//! checked against the path and the dragon.
+
+use super::Checker;
+use crate::dragon::DragonSpec;
+use crate::path::{CompositePath, SCurve};
+use crate::scene::checked::{SceneError, Study, TurnaroundPath};
+use crate::scene::config::{HeadStart, PathConfig, SceneConfig, StudyConfig};
+use crate::studies::{MinPitchOptions, ShorteningOptions, SpeedLimitOptions};
+use std::sync::Arc;
+
+impl Checker<'_> {
+    /// The study of `c`, on its S-curve (`scurve`, `turnaround`) when the
+    /// path is a turnaround; `span` is the checked time span (s).
+    pub(super) fn study(
+        &self,
+        c: &SceneConfig,
+        dragon: &DragonSpec,
+        scurve: Option<&SCurve>,
+        turnaround: Option<&Arc<CompositePath>>,
+        span: (f64, f64),
+    ) -> Result<Study, SceneError> {
+        Ok(match &c.study {
+            StudyConfig::Trajectory {
+                report_times,
+                report_handles,
+                allow_overlap,
+            } => Study::Trajectory {
+                report_times: self.report_times(report_times, span.0, span.1)?,
+                report_handles: self.handles(dragon, report_handles)?,
+                allow_overlap: *allow_overlap,
+            },
+            StudyConfig::FirstContact { report_handles } => Study::FirstContact {
+                report_handles: self.handles(dragon, report_handles)?,
+            },
+            StudyConfig::MinPitch {
+                circle_radius,
+                scan,
+                scan_step,
+                tolerance,
+            } => self.min_pitch(&c.path, c.head.start, *circle_radius, *scan, *scan_step, *tolerance)?,
+            StudyConfig::Turnaround {
+                report_times,
+                report_handles,
+                ratios,
+                entry_radii,
+                allow_overlap,
+            } => {
+                let Some(sc) = scurve else {
+                    return Err(self.err("study", "the Turnaround study needs a Turnaround path"));
+                };
+                self.turnaround_study(
+                    dragon,
+                    sc,
+                    report_times,
+                    report_handles,
+                    ratios,
+                    entry_radii,
+                    *allow_overlap,
+                    span,
+                )?
+            }
+            StudyConfig::MaxHeadSpeed { speed_limit } => {
+                let Some(turnaround) = turnaround else {
+                    return Err(self.err("study", "the MaxHeadSpeed study needs a Turnaround path"));
+                };
+                let limit = self.num("study.speed_limit", *speed_limit, *speed_limit > 0.0, "must be > 0 m/s")?;
+                Study::MaxHeadSpeed {
+                    options: SpeedLimitOptions {
+                        speed_limit: limit,
+                        ..SpeedLimitOptions::default()
+                    },
+                    path: TurnaroundPath(turnaround.clone()),
+                }
+            }
+        })
+    }
+
+    /// The report handles, or the contest's (head, bodies 1, 51, 101, 151,
+    /// 201 and the tail's rear handle) when none are given.
+    fn handles(&self, dragon: &DragonSpec, given: &Option<Vec<usize>>) -> Result<Vec<usize>, SceneError> {
+        let n = dragon.handle_count();
+        let list = given.clone().unwrap_or_else(|| {
+            let mut v: Vec<usize> = [0, 1, 51, 101, 151, 201].into_iter().filter(|&h| h < n - 1).collect();
+            v.push(n - 1);
+            v
+        });
+        if let Some(&bad) = list.iter().find(|&&h| h >= n) {
+            return Err(self.err(
+                "study.report_handles",
+                format!("handle {bad} does not exist: the dragon has handles 0..={}", n - 1),
+            ));
+        }
+        Ok(list)
+    }
+
+    /// Question 3's search on a spiral started at a turn or an angle.
+    fn min_pitch(
+        &self,
+        path: &PathConfig,
+        head_start: HeadStart,
+        circle_radius: f64,
+        scan: (f64, f64),
+        scan_step: f64,
+        tolerance: f64,
+    ) -> Result<Study, SceneError> {
+        let PathConfig::Spiral { .. } = path else {
+            return Err(self.err("study", "MinPitch searches the pitch of a Spiral path"));
+        };
+        let r = self.size("study.circle_radius", circle_radius, false, "the circle radius")?;
+        self.size("study.scan", scan.0, false, "the scan's start")?;
+        self.size("study.scan", scan.1, false, "the scan's end")?;
+        let lo = self.num("study.scan", scan.0, scan.0 > 0.0, "the scan must start above 0 m")?;
+        let hi = self.num("study.scan", scan.1, scan.1 > lo, "the scan must end above its start")?;
+        let step = self.num("study.scan_step", scan_step, scan_step > 0.0, "must be > 0 m")?;
+        if (hi - lo) / step > 10_000.0 {
+            return Err(self.err("study.scan_step", "more than 10,000 scan points; take a larger step"));
+        }
+        let tol = self.num("study.tolerance", tolerance, tolerance > 0.0, "must be > 0 m")?;
+        let start_theta = match head_start {
+            HeadStart::Turn(n) => 2.0 * std::f64::consts::PI * n,
+            HeadStart::Theta(th) => th,
+            _ => return Err(self.err("head.start", "MinPitch needs the start as Turn(n) or Theta(θ)")),
+        };
+        Ok(Study::MinPitch {
+            options: MinPitchOptions {
+                circle_radius: r,
+                start_theta,
+                scan: (lo, hi),
+                scan_step: step,
+                pitch_tol: tol,
+                ..MinPitchOptions::default()
+            },
+        })
+    }
+
+    /// Question 4's turnaround and its shortening study.
+    #[allow(
+        clippy::too_many_arguments,
+        reason = "the study section's five fields beside the S-curve and span"
+    )]
+    fn turnaround_study(
+        &self,
+        dragon: &DragonSpec,
+        sc: &SCurve,
+        report_times: &[f64],
+        report_handles: &Option<Vec<usize>>,
+        ratios: &[f64],
+        entry_radii: &[f64],
+        allow_overlap: bool,
+        span: (f64, f64),
+    ) -> Result<Study, SceneError> {
+        let report_times = self.report_times(report_times, span.0, span.1)?;
+        for &k in ratios {
+            self.ratio("study.ratios", k)?;
+        }
+        for &r in entry_radii {
+            self.size("study.entry_radii", r, false, "an entry radius")?;
+        }
+        let shortening = (!ratios.is_empty()).then(|| ShorteningOptions {
+            pitch: sc.spec.pitch,
+            circle_radius: sc.spec.circle_radius,
+            ratios: ratios.to_vec(),
+            entry_radii: if entry_radii.is_empty() {
+                vec![sc.spec.circle_radius]
+            } else {
+                entry_radii.to_vec()
+            },
+            ..ShorteningOptions::default()
+        });
+        Ok(Study::Turnaround {
+            report_times,
+            report_handles: self.handles(dragon, report_handles)?,
+            shortening,
+            allow_overlap,
+        })
+    }
+}
