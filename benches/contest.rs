@@ -5,9 +5,9 @@
 //!
 //! Run with `cargo bench --bench contest`.
 
-use benchdragon::analytic::{first_contact, AnalyticModel, ContactOptions, HeadIntegrator, HeadMotion, HeadSpec};
-use benchdragon::dragon::DragonSpec;
-use benchdragon::path::Spiral;
+use benchdragon::analytic::{first_contact, AnalyticModel, ContactOptions};
+use benchdragon::run::head_motion;
+use benchdragon::scene::load_scene;
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 
@@ -16,21 +16,14 @@ use std::hint::black_box;
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
 fn contest(c: &mut Criterion) {
-    let path = Spiral::coil_in(0.55);
-    let dragon = DragonSpec::contest();
-    let q0 = path.q_of_theta(32.0 * std::f64::consts::PI);
-    let head = HeadMotion::new(
-        &path,
-        HeadSpec {
-            q0,
-            speed: 1.0,
-            integrator: HeadIntegrator::ClosedForm,
-            t_min: 0.0,
-            t_max: 300.0,
-        },
-    );
-    let model = AnalyticModel::new(&path, &dragon, head);
-    let times: Vec<f64> = (0..=300).map(f64::from).collect();
+    // The shipped scene, so that this runs what `run` runs.
+    let scene = load_scene(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/q1_coil_in.ron"
+    )))
+    .expect("the shipped scene loads");
+    let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head_motion(&scene));
+    let times = scene.times.clone();
 
     c.bench_function("q1_table", |b| {
         b.iter(|| {
@@ -40,6 +33,12 @@ fn contest(c: &mut Criterion) {
         })
     });
 
+    let q2 = load_scene(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/q2_collision.ron"
+    )))
+    .expect("the shipped scene loads");
+    let model = AnalyticModel::new(q2.path.as_ref(), &q2.dragon, head_motion(&q2));
     c.bench_function("q2_contact", |b| {
         b.iter(|| {
             let contact = first_contact(&model, black_box(ContactOptions::default()))

@@ -1,27 +1,20 @@
 //! Runs question 1's table repeatedly, for profiling:
 //! `cargo run --release --example q1_profile -- 200`.
 
-use benchdragon::analytic::{AnalyticModel, HeadIntegrator, HeadMotion, HeadSpec};
-use benchdragon::dragon::DragonSpec;
-use benchdragon::path::Spiral;
+use benchdragon::analytic::AnalyticModel;
+use benchdragon::run::head_motion;
+use benchdragon::scene::load_scene;
 
 fn main() {
     let reps: usize = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(200);
-    let path = Spiral::coil_in(0.55);
-    let dragon = DragonSpec::contest();
-    let q0 = path.q_of_theta(32.0 * std::f64::consts::PI);
-    let head = HeadMotion::new(
-        &path,
-        HeadSpec {
-            q0,
-            speed: 1.0,
-            integrator: HeadIntegrator::ClosedForm,
-            t_min: 0.0,
-            t_max: 300.0,
-        },
-    );
-    let model = AnalyticModel::new(&path, &dragon, head);
-    let times: Vec<f64> = (0..=300).map(f64::from).collect();
+    // The shipped scene, so that this runs what `run` runs.
+    let scene = load_scene(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/q1_coil_in.ron"
+    )))
+    .expect("the shipped scene loads");
+    let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head_motion(&scene));
+    let times = scene.times.clone();
     let start = std::time::Instant::now();
     let mut sum = 0.0;
     for _ in 0..reps {

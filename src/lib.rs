@@ -6,24 +6,14 @@
 //! an analytic model (root finding on the path) and a rapier2d engine model.
 //!
 //! ```
-//! use benchdragon::analytic::{AnalyticModel, HeadIntegrator, HeadMotion, HeadSpec};
-//! use benchdragon::dragon::DragonSpec;
-//! use benchdragon::path::Spiral;
+//! use benchdragon::run::run_analytic;
+//! use benchdragon::scene::load_scene;
 //!
-//! let path = Spiral::coil_in(0.55);
-//! let dragon = DragonSpec::contest();
-//! let q0 = path.q_of_theta(32.0 * std::f64::consts::PI);
-//! let spec = HeadSpec {
-//!     q0,
-//!     speed: 1.0,
-//!     integrator: HeadIntegrator::ClosedForm,
-//!     t_min: 0.0,
-//!     t_max: 300.0,
-//! };
-//! let head = HeadMotion::new(&path, spec);
-//! let model = AnalyticModel::new(&path, &dragon, head);
-//! let state = model.state(60.0).unwrap();
-//! assert!((state.position[0].x - 5.799209).abs() < 1e-6);
+//! // Question 1: the dragon coiling in, every second for 300 s.
+//! let scene = load_scene(std::path::Path::new("scenes/q1_coil_in.ron")).unwrap();
+//! let report = run_analytic(&scene).unwrap();
+//! let head_at_60_s = report.states[60].position[0];
+//! assert!((head_at_60_s.x - 5.799209).abs() < 1e-6);
 //! ```
 
 pub mod analytic;

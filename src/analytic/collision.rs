@@ -337,106 +337,148 @@ fn earliest_root(
 /// The first instant in `[opts.t_start, opts.t_end]` at which two
 /// non-neighbouring boards touch, or `None` if they never do.
 pub fn first_contact(model: &AnalyticModel<'_>, opts: ContactOptions) -> Result<Option<Contact>, ModelError> {
-    let mut cur = Frame::default();
-    let mut next = Frame::default();
-    let mut grid = DiscGrid::default();
-    let mut prev_state = ChainState::default();
-    let mut guess = ChainState::default();
-    let mut t = opts.t_start;
-    cur.build(model, t, None)?;
-    // A margin of a micrometre keeps circles that just touch.
-    let start_poses: Vec<BoardPose> = cur.boards.iter().map(|b| b.pose).collect();
-    if let Some((_, boards)) = smallest_gap(&start_poses, 1e-6, &mut grid).filter(|m| m.0 <= 0.0) {
-        return Ok(Some(Contact {
-            time: t,
-            boards,
-            at_start: true,
-            state: cur.state.clone(),
-            steps: 0,
-        }));
+    let mut search = Search {
+        model,
+        opts,
+        cur: Frame::default(),
+        next: Frame::default(),
+        grid: DiscGrid::default(),
+        prev_state: ChainState::default(),
+        guess: ChainState::default(),
+        have_prev: false,
+        symmetry: ShiftSymmetry::new(model.dragon),
+        // Shift symmetry: usable while every handle moves forward, from the
+        // moment every board has reached where the board ahead of it started.
+        forward: opts.shift_symmetry && model.head.speed() > 0.0,
+        window_passed: false,
+        steps: 0,
+    };
+    search.cur.build(model, opts.t_start, None)?;
+    if let Some(c) = search.contact_at_start() {
+        return Ok(Some(c));
     }
+    let start_state = search.cur.state.clone();
+    let mut t = opts.t_start;
     let mut h = opts.max_step;
-    let mut have_prev = false;
-    // Shift symmetry: usable while every handle moves forward, from the
-    // moment every board has reached where the board ahead of it started.
-    let symmetry = ShiftSymmetry::new(model.dragon);
-    let start_state = cur.state.clone();
-    let mut forward = opts.shift_symmetry && model.head.speed() > 0.0;
-    let mut window_passed = false;
-    let mut steps = 0;
-    while steps < opts.max_steps {
+    while search.steps < opts.max_steps {
         if t >= opts.t_end {
             return Ok(None);
         }
         h = h.min(opts.t_end - t).min(opts.max_step);
-        let mut certified = None;
+        let next_step = match search.step(t, &mut h)? {
+            Some(StepOutcome::Apart(next_step)) => next_step,
+            Some(StepOutcome::Contact(c)) => return Ok(Some(c)),
+            None => break,
+        };
+        let h_next = (GROWTH * h).min(next_step);
+        std::mem::swap(&mut search.cur, &mut search.next);
+        std::mem::swap(&mut search.prev_state, &mut search.next.state);
+        search.have_prev = true;
+        t = search.cur.t;
+        h = h_next;
+        search.window_passed = search.window_passed || search.symmetry.window_passed(&start_state, &search.cur.state);
+        search.steps += 1;
+    }
+    Err(ModelError::SearchStalled { t, steps: search.steps })
+}
+
+/// What one step of the search found.
+enum StepOutcome {
+    /// Every pair stays apart over the step; the next step may be this
+    /// long (s).
+    Apart(Second),
+    /// Two boards touch within it.
+    Contact(Contact),
+}
+
+/// The contact search between two frames: the frame it stands at, the one
+/// it tries, and what it reuses from step to step.
+struct Search<'m, 'a> {
+    model: &'m AnalyticModel<'a>,
+    opts: ContactOptions,
+    cur: Frame,
+    next: Frame,
+    grid: DiscGrid,
+    prev_state: ChainState,
+    guess: ChainState,
+    have_prev: bool,
+    symmetry: ShiftSymmetry,
+    forward: bool,
+    window_passed: bool,
+    steps: usize,
+}
+
+impl Search<'_, '_> {
+    /// A contact already at the start (a margin of a micrometre keeps
+    /// circles that just touch).
+    fn contact_at_start(&mut self) -> Option<Contact> {
+        let start_poses: Vec<BoardPose> = self.cur.boards.iter().map(|b| b.pose).collect();
+        let (_, boards) = smallest_gap(&start_poses, 1e-6, &mut self.grid).filter(|m| m.0 <= 0.0)?;
+        Some(Contact {
+            time: self.cur.t,
+            boards,
+            at_start: true,
+            state: self.cur.state.clone(),
+            steps: 0,
+        })
+    }
+
+    /// One step from `t` (s) of at most `h` (s), shortened until it is
+    /// certified (`h` is left at the length taken); `None` when 200
+    /// shortenings did not get there.
+    fn step(&mut self, t: Second, h: &mut Second) -> Result<Option<StepOutcome>, ModelError> {
+        let (model, opts) = (self.model, self.opts);
         for _ in 0..200 {
-            let t_new = t + h;
-            let warm = if have_prev {
-                super::model::extrapolate(&prev_state, &cur.state, t_new, &mut guess);
-                &guess
+            let t_new = t + *h;
+            let warm = if self.have_prev {
+                super::model::extrapolate(&self.prev_state, &self.cur.state, t_new, &mut self.guess);
+                &self.guess
             } else {
-                &cur.state
+                &self.cur.state
             };
-            next.build(model, t_new, Some(warm))?;
-            forward = forward && moving_forward(&cur.state, &next.state);
-            let set = if forward && window_passed {
-                PairSet::Direct(&symmetry)
+            self.next.build(model, t_new, Some(warm))?;
+            self.forward = self.forward && moving_forward(&self.cur.state, &self.next.state);
+            let set = if self.forward && self.window_passed {
+                PairSet::Direct(&self.symmetry)
             } else {
                 PairSet::All
             };
-            match certify_all(&cur, &next, set, &mut grid) {
+            match certify_all(&self.cur, &self.next, set, &mut self.grid) {
                 Interval::Certified { next_step, hard } => {
                     if hard.is_empty() {
-                        certified = Some(next_step);
-                        break;
+                        return Ok(Some(StepOutcome::Apart(next_step)));
                     }
-                    match certify_pairs(model, &cur, &next, &hard, opts.time_tol)? {
-                        PairsResult::Apart => {
-                            certified = Some(next_step);
-                            break;
-                        }
+                    match certify_pairs(model, &self.cur, &self.next, &hard, opts.time_tol)? {
+                        PairsResult::Apart => return Ok(Some(StepOutcome::Apart(next_step))),
                         PairsResult::Contact(time, boards) => {
                             let mut state = ChainState::default();
-                            model.state_into(time, Some(&cur.state), &mut state)?;
-                            return Ok(Some(Contact {
+                            model.state_into(time, Some(&self.cur.state), &mut state)?;
+                            return Ok(Some(StepOutcome::Contact(Contact {
                                 time,
                                 boards,
                                 at_start: false,
                                 state,
-                                steps,
-                            }));
+                                steps: self.steps,
+                            })));
                         }
-                        PairsResult::Unresolved => h *= 0.5,
+                        PairsResult::Unresolved => *h *= 0.5,
                     }
                 }
                 Interval::Unbounded => {
-                    if h <= opts.time_tol {
-                        return Err(ModelError::SearchStalled { t, steps });
+                    if *h <= opts.time_tol {
+                        return Err(ModelError::SearchStalled { t, steps: self.steps });
                     }
-                    h = (0.5 * h).max(0.5 * opts.time_tol);
+                    *h = (0.5 * *h).max(0.5 * opts.time_tol);
                 }
                 Interval::Shrink(to) => {
-                    if h <= opts.time_tol {
+                    if *h <= opts.time_tol {
                         // Down to the time accuracy: accept.
-                        certified = Some(opts.time_tol);
-                        break;
+                        return Ok(Some(StepOutcome::Apart(opts.time_tol)));
                     }
-                    h = to.min(0.5 * h).max(0.5 * opts.time_tol);
+                    *h = to.min(0.5 * *h).max(0.5 * opts.time_tol);
                 }
             }
         }
-        let Some(next_step) = certified else {
-            break;
-        };
-        let h_next = (GROWTH * h).min(next_step);
-        std::mem::swap(&mut cur, &mut next);
-        std::mem::swap(&mut prev_state, &mut next.state);
-        have_prev = true;
-        t = cur.t;
-        h = h_next;
-        window_passed = window_passed || symmetry.window_passed(&start_state, &cur.state);
-        steps += 1;
+        Ok(None)
     }
-    Err(ModelError::SearchStalled { t, steps })
 }

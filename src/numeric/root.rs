@@ -105,6 +105,31 @@ pub fn try_brent<E>(
     failure.map_or(Ok(root), Err)
 }
 
+/// Brent's step from `b` by inverse quadratic interpolation (secant when
+/// `a == c`) through the points `x = [a, b, c]` with values `f`, or `None`
+/// when it would leave the bracket or shrink it too slowly (then Brent
+/// bisects); `m` is half the bracket, `e` the step before last.
+fn interpolation_step(x: [f64; 3], f: [f64; 3], m: f64, e: f64, tol1: f64) -> Option<f64> {
+    let ([a, b, c], [fa, fb, fc]) = (x, f);
+    let s = fb / fa;
+    let (mut p, mut q);
+    if a == c {
+        p = 2.0 * m * s;
+        q = 1.0 - s;
+    } else {
+        let qq = fa / fc;
+        let r = fb / fc;
+        p = s * (2.0 * m * qq * (qq - r) - (b - a) * (r - 1.0));
+        q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+    }
+    if p > 0.0 {
+        q = -q;
+    } else {
+        p = -p;
+    }
+    (2.0 * p < (3.0 * m * q - (tol1 * q).abs()).min((e * q).abs())).then(|| p / q)
+}
+
 /// Brent's method (inverse quadratic interpolation, secant and bisection) on
 /// `[lo, hi]`, for functions without a cheap derivative.
 ///
@@ -151,33 +176,18 @@ pub fn brent(mut f: impl FnMut(f64) -> f64, lo: f64, hi: f64, tol: Tolerance) ->
         if m.abs() <= tol1 || fb == 0.0 {
             return Ok(b);
         }
-        if e.abs() >= tol1 && fa.abs() > fb.abs() {
-            let s = fb / fa;
-            let (mut p, mut q);
-            if a == c {
-                p = 2.0 * m * s;
-                q = 1.0 - s;
-            } else {
-                let qq = fa / fc;
-                let r = fb / fc;
-                p = s * (2.0 * m * qq * (qq - r) - (b - a) * (r - 1.0));
-                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
-            }
-            if p > 0.0 {
-                q = -q;
-            } else {
-                p = -p;
-            }
-            if 2.0 * p < (3.0 * m * q - (tol1 * q).abs()).min((e * q).abs()) {
+        let step = (e.abs() >= tol1 && fa.abs() > fb.abs())
+            .then(|| interpolation_step([a, b, c], [fa, fb, fc], m, e, tol1))
+            .flatten();
+        match step {
+            Some(step) => {
                 e = d;
-                d = p / q;
-            } else {
+                d = step;
+            }
+            None => {
                 d = m;
                 e = m;
             }
-        } else {
-            d = m;
-            e = m;
         }
         a = b;
         fa = fb;

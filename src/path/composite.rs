@@ -189,6 +189,109 @@ pub struct CompositePath {
     pieces: Vec<Placed>,
 }
 
+/// Every piece's interval lies in its path's domain, and only the first
+/// piece's start and the last piece's end may be infinite.
+fn check_intervals(pieces: &[PathPiece]) -> Result<(), CompositeError> {
+    let n = pieces.len();
+    for (j, p) in pieces.iter().enumerate() {
+        let (dom_lo, dom_hi) = p.path.q_range();
+        if !(p.q_lo < p.q_hi && p.q_lo >= dom_lo && p.q_hi <= dom_hi) {
+            return Err(CompositeError::BadInterval {
+                piece: j,
+                q_lo: p.q_lo,
+                q_hi: p.q_hi,
+                dom_lo,
+                dom_hi,
+            });
+        }
+        if j > 0 && !p.q_lo.is_finite() {
+            return Err(CompositeError::Unbounded {
+                piece: j,
+                end: "start",
+                other: j - 1,
+            });
+        }
+        if j + 1 < n && !p.q_hi.is_finite() {
+            return Err(CompositeError::Unbounded {
+                piece: j,
+                end: "end",
+                other: j + 1,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Each piece ends where the next starts, in position and tangent, to `tol`.
+fn check_joints(pieces: &[PathPiece], tol: JointTolerance) -> Result<(), CompositeError> {
+    for j in 0..pieces.len() - 1 {
+        let a = pieces[j].path.sample(pieces[j].q_hi);
+        let b = pieces[j + 1].path.sample(pieces[j + 1].q_lo);
+        let gap = (a.point - b.point).norm();
+        if gap.is_nan() || gap > tol.position {
+            return Err(CompositeError::PositionGap {
+                joint: j,
+                gap,
+                tol: tol.position,
+            });
+        }
+        let (ta, tb) = (a.tangent(), b.tangent());
+        let angle = (ta.x * tb.y - ta.y * tb.x).atan2(ta.dot(&tb)).abs();
+        if angle.is_nan() || angle > tol.tangent {
+            return Err(CompositeError::TangentKink {
+                joint: j,
+                angle,
+                tol: tol.tangent,
+            });
+        }
+    }
+    Ok(())
+}
+
+impl Placed {
+    /// Piece `j` placed after `prev` (the piece before it, if any).
+    fn new(j: usize, piece: PathPiece, prev: Option<&Placed>) -> Self {
+        // Piece 0 anchors at its end (the first joint), or at its start
+        // when its end is infinite, or at q = 0 when both are.
+        let anchor_q = if j > 0 || piece.q_hi.is_finite() {
+            piece.q_hi
+        } else if piece.q_lo.is_finite() {
+            piece.q_lo
+        } else {
+            0.0
+        };
+        let anchor_q = if j > 0 { piece.q_lo } else { anchor_q };
+        // c_j = |dP/dq| at the anchor, so that |dP/dQ| = 1 there.
+        let scale = piece.path.sample(anchor_q).dp.norm();
+        let anchor_local_s = piece.path.s_of_q(anchor_q);
+        let (anchor_big_q, anchor_s) = match prev {
+            Some(prev) => (prev.big_q.1, prev.s.1),
+            None => (0.0, 0.0),
+        };
+        let mut p = Placed {
+            anchor_q,
+            anchor_local_s,
+            anchor_big_q,
+            anchor_s,
+            scale,
+            big_q: (0.0, 0.0),
+            s: (0.0, 0.0),
+            piece,
+        };
+        let (q_lo, q_hi) = (p.piece.q_lo, p.piece.q_hi);
+        p.big_q = (p.big_q(q_lo), p.big_q(q_hi));
+        let s_at = |q: f64, p: &Placed| -> Meter {
+            if q.is_infinite() {
+                q
+            } else {
+                p.anchor_s + (p.piece.path.s_of_q(q) - p.anchor_local_s)
+            }
+        };
+        p.s = (s_at(q_lo, &p), s_at(q_hi, &p));
+        p
+    }
+}
+
 impl CompositePath {
     /// Joins `pieces` in order with the default [`JointTolerance`].
     pub fn new(pieces: Vec<PathPiece>) -> Result<Self, CompositeError> {
@@ -197,96 +300,14 @@ impl CompositePath {
 
     /// Joins `pieces` in order, checking each joint against `tol`.
     pub fn with_tolerance(pieces: Vec<PathPiece>, tol: JointTolerance) -> Result<Self, CompositeError> {
-        let n = pieces.len();
-        if n == 0 {
+        if pieces.is_empty() {
             return Err(CompositeError::Empty);
         }
-        for (j, p) in pieces.iter().enumerate() {
-            let (dom_lo, dom_hi) = p.path.q_range();
-            if !(p.q_lo < p.q_hi && p.q_lo >= dom_lo && p.q_hi <= dom_hi) {
-                return Err(CompositeError::BadInterval {
-                    piece: j,
-                    q_lo: p.q_lo,
-                    q_hi: p.q_hi,
-                    dom_lo,
-                    dom_hi,
-                });
-            }
-            if j > 0 && !p.q_lo.is_finite() {
-                return Err(CompositeError::Unbounded {
-                    piece: j,
-                    end: "start",
-                    other: j - 1,
-                });
-            }
-            if j + 1 < n && !p.q_hi.is_finite() {
-                return Err(CompositeError::Unbounded {
-                    piece: j,
-                    end: "end",
-                    other: j + 1,
-                });
-            }
-        }
-        for j in 0..n - 1 {
-            let a = pieces[j].path.sample(pieces[j].q_hi);
-            let b = pieces[j + 1].path.sample(pieces[j + 1].q_lo);
-            let gap = (a.point - b.point).norm();
-            if gap.is_nan() || gap > tol.position {
-                return Err(CompositeError::PositionGap {
-                    joint: j,
-                    gap,
-                    tol: tol.position,
-                });
-            }
-            let (ta, tb) = (a.tangent(), b.tangent());
-            let angle = (ta.x * tb.y - ta.y * tb.x).atan2(ta.dot(&tb)).abs();
-            if angle.is_nan() || angle > tol.tangent {
-                return Err(CompositeError::TangentKink {
-                    joint: j,
-                    angle,
-                    tol: tol.tangent,
-                });
-            }
-        }
-        let mut placed: Vec<Placed> = Vec::with_capacity(n);
+        check_intervals(&pieces)?;
+        check_joints(&pieces, tol)?;
+        let mut placed: Vec<Placed> = Vec::with_capacity(pieces.len());
         for (j, piece) in pieces.into_iter().enumerate() {
-            // Piece 0 anchors at its end (the first joint), or at its start
-            // when its end is infinite, or at q = 0 when both are.
-            let anchor_q = if j > 0 || piece.q_hi.is_finite() {
-                piece.q_hi
-            } else if piece.q_lo.is_finite() {
-                piece.q_lo
-            } else {
-                0.0
-            };
-            let anchor_q = if j > 0 { piece.q_lo } else { anchor_q };
-            // c_j = |dP/dq| at the anchor, so that |dP/dQ| = 1 there.
-            let scale = piece.path.sample(anchor_q).dp.norm();
-            let anchor_local_s = piece.path.s_of_q(anchor_q);
-            let (anchor_big_q, anchor_s) = match placed.last() {
-                Some(prev) => (prev.big_q.1, prev.s.1),
-                None => (0.0, 0.0),
-            };
-            let mut p = Placed {
-                anchor_q,
-                anchor_local_s,
-                anchor_big_q,
-                anchor_s,
-                scale,
-                big_q: (0.0, 0.0),
-                s: (0.0, 0.0),
-                piece,
-            };
-            let (q_lo, q_hi) = (p.piece.q_lo, p.piece.q_hi);
-            p.big_q = (p.big_q(q_lo), p.big_q(q_hi));
-            let s_at = |q: f64, p: &Placed| -> Meter {
-                if q.is_infinite() {
-                    q
-                } else {
-                    p.anchor_s + (p.piece.path.s_of_q(q) - p.anchor_local_s)
-                }
-            };
-            p.s = (s_at(q_lo, &p), s_at(q_hi, &p));
+            let p = Placed::new(j, piece, placed.last());
             placed.push(p);
         }
         Ok(Self { pieces: placed })

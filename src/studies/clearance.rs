@@ -62,6 +62,26 @@ pub struct WindowClearance {
     pub max_jump: Meter,
 }
 
+/// Over consecutive samples: the largest and smallest handle advance per
+/// head advance, and the largest gap (m) between a handle's advance and the
+/// trapezoid rule on its speeds (about the jump when a handle jumps).
+fn advances(states: &[ChainState]) -> (f64, f64, Meter) {
+    let (mut max_adv, mut min_adv, mut max_jump) = (f64::NEG_INFINITY, f64::INFINITY, 0.0f64);
+    for w in states.windows(2) {
+        let head = w[1].s[0] - w[0].s[0];
+        let dt = w[1].t - w[0].t;
+        for i in 0..w[0].len().min(w[1].len()) {
+            let advance = w[1].s[i] - w[0].s[i];
+            let r = advance / head;
+            max_adv = max_adv.max(r);
+            min_adv = min_adv.min(r);
+            let trapezoid = 0.5 * (w[0].speed[i] + w[1].speed[i]) * dt;
+            max_jump = max_jump.max((advance - trapezoid).abs());
+        }
+    }
+    (max_adv, min_adv, max_jump)
+}
+
 /// The smallest gap over `[t_lo, t_hi]` (s) among the first `boards`
 /// boards of `model`; see the module docs.
 pub fn window_clearance(
@@ -89,19 +109,7 @@ pub fn window_clearance(
         gaps.push((t, g, pair));
         states.push(st);
     }
-    let (mut max_adv, mut min_adv, mut max_jump) = (f64::NEG_INFINITY, f64::INFINITY, 0.0f64);
-    for w in states.windows(2) {
-        let head = w[1].s[0] - w[0].s[0];
-        let dt = w[1].t - w[0].t;
-        for i in 0..w[0].len().min(w[1].len()) {
-            let advance = w[1].s[i] - w[0].s[i];
-            let r = advance / head;
-            max_adv = max_adv.max(r);
-            min_adv = min_adv.min(r);
-            let trapezoid = 0.5 * (w[0].speed[i] + w[1].speed[i]) * dt;
-            max_jump = max_jump.max((advance - trapezoid).abs());
-        }
-    }
+    let (max_adv, min_adv, max_jump) = advances(&states);
     let g_min = gaps.iter().map(|x| x.1).fold(f64::INFINITY, f64::min);
     let mut best = *gaps
         .iter()

@@ -125,42 +125,12 @@ pub fn max_head_speed(
 ) -> Result<SpeedLimitResult, StudyError> {
     let model = turnaround_model(path, dragon, 1.0);
     let (_, t_end) = super::turnaround::passage_window(&model, scurve_length, 0.0, opts.tail_clearance)?;
-    // The ratios mean something only if every handle moves continuously over
-    // the passage: checked on a 1 s table of the whole chain.
-    let m = ((t_end - opts.t_start).ceil().max(1.0)) as usize;
-    let check_times: Vec<Second> = (0..=m)
-        .map(|k| opts.t_start + (t_end - opts.t_start) * k as f64 / m as f64)
-        .collect();
-    let table = model.trajectory(&check_times)?;
-    if let Some(d) = check_continuity(&model, &table, &ContinuityOptions::default())? {
-        return Err(StudyError::Discontinuous(d));
-    }
-    drop(table);
+    check_passage(&model, opts.t_start, t_end)?;
     let n = ((t_end - opts.t_start) / opts.sample_dt).ceil() as usize;
     let times: Vec<Second> = (0..=n)
         .map(|k| opts.t_start + (t_end - opts.t_start) * k as f64 / n as f64)
         .collect();
-    // Grid: speed ratios of the handles solved at each time.
-    const CHUNK: usize = 32;
-    let grid: Vec<Vec<f64>> = times
-        .par_chunks(CHUNK)
-        .map(|chunk| -> Result<Vec<Vec<f64>>, ModelError> {
-            let mut out = Vec::with_capacity(chunk.len());
-            let mut st = ChainState::default();
-            let mut warm = ChainState::default();
-            let mut hint = 4;
-            for (j, &t) in chunk.iter().enumerate() {
-                hint = solve_front(&model, t, hint, (j > 0).then_some(&warm), &mut st)?;
-                out.push(st.speed[..hint.min(st.len())].to_vec());
-                std::mem::swap(&mut st, &mut warm);
-            }
-            Ok(out)
-        })
-        .collect::<Result<Vec<_>, _>>()?
-        .into_iter()
-        .flatten()
-        .collect();
-    let ratio = |k: usize, i: usize| grid[k].get(i).copied().unwrap_or(f64::NEG_INFINITY);
+    let grid = ratio_grid(&model, &times)?;
     let mut grid_peak = (f64::NEG_INFINITY, 0.0, 0);
     for (k, row) in grid.iter().enumerate() {
         for (i, &r) in row.iter().enumerate() {
@@ -169,48 +139,10 @@ pub fn max_head_speed(
             }
         }
     }
-    let threshold = grid_peak.0 * (1.0 - opts.refine_margin);
-    let handles = grid.iter().map(Vec::len).max().unwrap_or(0);
-    let mut candidates = Vec::new();
-    for i in 0..handles {
-        for k in 0..grid.len() {
-            let r = ratio(k, i);
-            if !r.is_finite() {
-                continue;
-            }
-            let rise_left = if k == 0 { 0.0 } else { r - ratio(k - 1, i) };
-            let rise_right = if k + 1 == grid.len() { 0.0 } else { r - ratio(k + 1, i) };
-            // A local maximum whose rise over its neighbours leaves room for
-            // a value at or above the threshold is refined.
-            let rise = rise_left.max(rise_right);
-            if rise_left >= 0.0 && rise_right >= 0.0 && r + rise.min(r) >= threshold {
-                candidates.push((i, k));
-            }
-        }
-    }
+    let candidates = local_maxima(&grid, grid_peak.0 * (1.0 - opts.refine_margin));
     let refined: Vec<(f64, Second, usize)> = candidates
         .par_iter()
-        .map(|&(i, k)| -> Result<(f64, Second, usize), ModelError> {
-            let lo = times[k.saturating_sub(1)];
-            let hi = times[(k + 1).min(times.len() - 1)];
-            let mut warm = ChainState::default();
-            model.partial_state_into(times[k], i.max(1), None, &mut warm)?;
-            let mut st = ChainState::default();
-            let m = try_brent_max(
-                |t| {
-                    model
-                        .partial_state_into(t, i.max(1), Some(&warm), &mut st)
-                        .map(|()| st.speed[i])
-                },
-                lo,
-                hi,
-                Tolerance {
-                    max_iter: 300,
-                    ..Tolerance::absolute(opts.time_tol)
-                },
-            )?;
-            Ok((m.value, m.x, i))
-        })
+        .map(|&(i, k)| refine_peak(&model, &times, i, k, opts.time_tol))
         .collect::<Result<_, _>>()?;
     let best = refined
         .iter()
@@ -238,4 +170,98 @@ pub fn max_head_speed(
         t_end,
         refined: refined.len(),
     })
+}
+
+/// The ratios mean something only if every handle moves continuously over
+/// the passage `[t_start, t_end]` (s): checked on a 1 s table of the whole
+/// chain.
+fn check_passage(model: &AnalyticModel<'_>, t_start: Second, t_end: Second) -> Result<(), StudyError> {
+    let m = ((t_end - t_start).ceil().max(1.0)) as usize;
+    let check_times: Vec<Second> = (0..=m)
+        .map(|k| t_start + (t_end - t_start) * k as f64 / m as f64)
+        .collect();
+    let table = model.trajectory(&check_times)?;
+    match check_continuity(model, &table, &ContinuityOptions::default())? {
+        Some(d) => Err(StudyError::Discontinuous(d)),
+        None => Ok(()),
+    }
+}
+
+/// The speed ratios of the handles solved at each of `times` (the front
+/// of the chain, down to the first two handles on the coil-in spiral), on
+/// all cores in chunks that warm-start each solve from the last.
+fn ratio_grid(model: &AnalyticModel<'_>, times: &[Second]) -> Result<Vec<Vec<f64>>, ModelError> {
+    const CHUNK: usize = 32;
+    Ok(times
+        .par_chunks(CHUNK)
+        .map(|chunk| -> Result<Vec<Vec<f64>>, ModelError> {
+            let mut out = Vec::with_capacity(chunk.len());
+            let mut st = ChainState::default();
+            let mut warm = ChainState::default();
+            let mut hint = 4;
+            for (j, &t) in chunk.iter().enumerate() {
+                hint = solve_front(model, t, hint, (j > 0).then_some(&warm), &mut st)?;
+                out.push(st.speed[..hint.min(st.len())].to_vec());
+                std::mem::swap(&mut st, &mut warm);
+            }
+            Ok(out)
+        })
+        .collect::<Result<Vec<_>, _>>()?
+        .into_iter()
+        .flatten()
+        .collect())
+}
+
+/// Every (handle, sample) of `grid` that is a local maximum in time whose
+/// rise over its neighbours leaves room for a value at or above
+/// `threshold`: the peaks worth refining.
+fn local_maxima(grid: &[Vec<f64>], threshold: f64) -> Vec<(usize, usize)> {
+    let ratio = |k: usize, i: usize| grid[k].get(i).copied().unwrap_or(f64::NEG_INFINITY);
+    let handles = grid.iter().map(Vec::len).max().unwrap_or(0);
+    let mut candidates = Vec::new();
+    for i in 0..handles {
+        for k in 0..grid.len() {
+            let r = ratio(k, i);
+            if !r.is_finite() {
+                continue;
+            }
+            let rise_left = if k == 0 { 0.0 } else { r - ratio(k - 1, i) };
+            let rise_right = if k + 1 == grid.len() { 0.0 } else { r - ratio(k + 1, i) };
+            let rise = rise_left.max(rise_right);
+            if rise_left >= 0.0 && rise_right >= 0.0 && r + rise.min(r) >= threshold {
+                candidates.push((i, k));
+            }
+        }
+    }
+    candidates
+}
+
+/// Handle `i`'s ratio maximised over the samples around sample `k` of
+/// `times`, to `time_tol` (s): (ratio, time, handle).
+fn refine_peak(
+    model: &AnalyticModel<'_>,
+    times: &[Second],
+    i: usize,
+    k: usize,
+    time_tol: Second,
+) -> Result<(f64, Second, usize), ModelError> {
+    let lo = times[k.saturating_sub(1)];
+    let hi = times[(k + 1).min(times.len() - 1)];
+    let mut warm = ChainState::default();
+    model.partial_state_into(times[k], i.max(1), None, &mut warm)?;
+    let mut st = ChainState::default();
+    let m = try_brent_max(
+        |t| {
+            model
+                .partial_state_into(t, i.max(1), Some(&warm), &mut st)
+                .map(|()| st.speed[i])
+        },
+        lo,
+        hi,
+        Tolerance {
+            max_iter: 300,
+            ..Tolerance::absolute(time_tol)
+        },
+    )?;
+    Ok((m.value, m.x, i))
 }

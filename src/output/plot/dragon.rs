@@ -3,7 +3,7 @@
 //! optional pair of boards (say, the first two to touch) in red. Both axes
 //! have the same scale, so the picture is the dragon's true shape.
 
-use super::figure::{draw_err, draw_legend, plane_chart, render, Figure, ImageFormat, PlotError};
+use super::figure::{draw_err, draw_legend, plane_chart, render, Chart, Figure, ImageFormat, PlotError};
 use crate::chain::ChainState;
 use crate::dragon::DragonSpec;
 use crate::path::Path;
@@ -149,10 +149,11 @@ pub(crate) fn path_around(path: &dyn Path, s: impl Iterator<Item = f64>, max_ste
         .collect()
 }
 
-impl Figure for DragonPicture<'_> {
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError> {
-        let n = self.dragon.board_count();
-        let boards: Vec<[(f64, f64); 4]> = (0..n)
+impl DragonPicture<'_> {
+    /// Every board's corners, and the window (m) that holds them with a
+    /// margin, or the view asked for.
+    fn outlines_and_window(&self) -> Result<(Vec<Outline>, Window), PlotError> {
+        let boards: Vec<Outline> = (0..self.dragon.board_count())
             .map(|k| self.state.board(self.dragon, k).corners().map(|p| (p.x, p.y)))
             .collect();
         let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
@@ -167,26 +168,17 @@ impl Figure for DragonPicture<'_> {
             Some(((a, b), (c, d))) if a < b && c < d && [a, b, c, d].iter().all(|v| v.is_finite()) => ((a, b), (c, d)),
             _ => ((x0 - pad, x1 + pad), (y0 - pad, y1 + pad)),
         };
-        let title = format!(
-            "{}, t = {} s",
-            self.title.unwrap_or("Bench dragon"),
-            format_time(self.state.t)
-        );
-        let area = root.titled(&title, ("sans-serif", 24)).map_err(draw_err)?;
-        // What is drawn is clipped to the chart, which plane_chart widens
-        // to the pixels' aspect.
-        let (mut chart, window) = plane_chart(&area, window.0, window.1)?;
-        let ((xa, _), (_, yb)) = window;
+        Ok((boards, window))
+    }
 
-        if let Some(path) = self.path {
-            for run in runs_inside(&path_polyline(path, self.state), window) {
-                chart
-                    .draw_series(std::iter::once(PathElement::new(run, PATH_COLOUR.stroke_width(1))))
-                    .map_err(draw_err)?;
-            }
-        }
-
-        // Tail first, so the head lies on top; highlighted boards last.
+    /// The boards, tail first so the head lies on top, highlighted ones last.
+    fn draw_boards<DB: DrawingBackend>(
+        &self,
+        chart: &mut Chart<'_, DB>,
+        boards: &[Outline],
+        window: Window,
+    ) -> Result<(), PlotError> {
+        let n = boards.len();
         let red = |k: usize| self.highlight.is_some_and(|(a, b)| k == a || k == b);
         let order = (1..n)
             .rev()
@@ -213,7 +205,11 @@ impl Figure for DragonPicture<'_> {
                 .draw_series(std::iter::once(PathElement::new(outline, BOARD_EDGE.stroke_width(1))))
                 .map_err(draw_err)?;
         }
+        Ok(())
+    }
 
+    /// The handles as dots, the head's front handle larger.
+    fn draw_handles<DB: DrawingBackend>(&self, chart: &mut Chart<'_, DB>, window: Window) -> Result<(), PlotError> {
         let handles = self
             .state
             .position
@@ -231,66 +227,101 @@ impl Figure for DragonPicture<'_> {
                 ])
                 .map_err(draw_err)?;
         }
+        Ok(())
+    }
 
-        let mut circles = 0;
+    /// The marks (circles, curves with a legend entry; labelled points).
+    /// Returns how many legend entries were made.
+    fn draw_marks<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        chart: &mut Chart<'_, DB>,
+        window: Window,
+    ) -> Result<usize, PlotError> {
+        let mut legend = 0;
         for mark in self.marks {
-            match mark {
+            let (points, width, label) = match mark {
                 Mark::Circle { centre, radius, label } => {
-                    let colour = MARK_COLOURS[circles % MARK_COLOURS.len()];
-                    circles += 1;
                     let ring: Vec<(f64, f64)> = (0..=720)
                         .map(|i| {
                             let a = i as f64 * std::f64::consts::TAU / 720.0;
                             (centre.0 + radius * a.cos(), centre.1 + radius * a.sin())
                         })
                         .collect();
-                    for (i, run) in runs_inside(&ring, window).into_iter().enumerate() {
-                        let drawn = chart
-                            .draw_series(std::iter::once(PathElement::new(run, colour.stroke_width(1))))
-                            .map_err(draw_err)?;
-                        if i == 0 {
-                            drawn.label(label.as_str()).legend(move |(x, y)| {
-                                PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
-                            });
-                        }
-                    }
+                    (ring, (1, 2), label)
                 }
-                Mark::Curve { points, label } => {
-                    let colour = MARK_COLOURS[circles % MARK_COLOURS.len()];
-                    circles += 1;
-                    for (i, run) in runs_inside(points, window).into_iter().enumerate() {
-                        let drawn = chart
-                            .draw_series(std::iter::once(PathElement::new(run, colour.stroke_width(4))))
-                            .map_err(draw_err)?;
-                        if i == 0 {
-                            drawn.label(label.as_str()).legend(move |(x, y)| {
-                                PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(4))
-                            });
-                        }
+                Mark::Curve { points, label } => (points.clone(), (4, 4), label),
+                Mark::Point { at, label } => {
+                    if inside(*at, window) {
+                        draw_point(root, chart, *at, label)?;
                     }
+                    continue;
                 }
-                Mark::Point { at, label } if inside(*at, window) => {
-                    chart
-                        .draw_series([
-                            Circle::new(*at, 5, MARK_COLOURS[1].filled()),
-                            Circle::new(*at, 5, BLACK.stroke_width(1)),
-                        ])
-                        .map_err(draw_err)?;
-                    let (px, py) = chart.backend_coord(at);
-                    root.draw(&Text::new(
-                        label.clone(),
-                        (px + 8, py - 18),
-                        ("sans-serif", 15).into_font().color(&BLACK),
-                    ))
+            };
+            let colour = MARK_COLOURS[legend % MARK_COLOURS.len()];
+            legend += 1;
+            for (i, run) in runs_inside(&points, window).into_iter().enumerate() {
+                let drawn = chart
+                    .draw_series(std::iter::once(PathElement::new(run, colour.stroke_width(width.0))))
                     .map_err(draw_err)?;
+                if i == 0 {
+                    drawn.label(label.as_str()).legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(width.1))
+                    });
                 }
-                Mark::Point { .. } => {}
             }
         }
-        if circles > 0 {
+        Ok(legend)
+    }
+}
+
+/// A labelled point mark.
+fn draw_point<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    chart: &mut Chart<'_, DB>,
+    at: (f64, f64),
+    label: &str,
+) -> Result<(), PlotError> {
+    chart
+        .draw_series([
+            Circle::new(at, 5, MARK_COLOURS[1].filled()),
+            Circle::new(at, 5, BLACK.stroke_width(1)),
+        ])
+        .map_err(draw_err)?;
+    let (px, py) = chart.backend_coord(&at);
+    root.draw(&Text::new(
+        label.to_string(),
+        (px + 8, py - 18),
+        ("sans-serif", 15).into_font().color(&BLACK),
+    ))
+    .map_err(draw_err)
+}
+
+impl Figure for DragonPicture<'_> {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError> {
+        let (boards, window) = self.outlines_and_window()?;
+        let title = format!(
+            "{}, t = {} s",
+            self.title.unwrap_or("Bench dragon"),
+            format_time(self.state.t)
+        );
+        let area = root.titled(&title, ("sans-serif", 24)).map_err(draw_err)?;
+        // What is drawn is clipped to the chart, which plane_chart widens
+        // to the pixels' aspect.
+        let (mut chart, window) = plane_chart(&area, window.0, window.1)?;
+        let ((xa, _), (_, yb)) = window;
+        if let Some(path) = self.path {
+            for run in runs_inside(&path_polyline(path, self.state), window) {
+                chart
+                    .draw_series(std::iter::once(PathElement::new(run, PATH_COLOUR.stroke_width(1))))
+                    .map_err(draw_err)?;
+            }
+        }
+        self.draw_boards(&mut chart, &boards, window)?;
+        self.draw_handles(&mut chart, window)?;
+        if self.draw_marks(root, &mut chart, window)? > 0 {
             draw_legend(&mut chart, SeriesLabelPosition::LowerRight)?;
         }
-
         if let Some((a, b)) = self.highlight {
             let note = format!("boards {} and {} (1-based) in red", a + 1, b + 1);
             let (px, py) = chart.backend_coord(&(xa, yb));
@@ -304,6 +335,9 @@ impl Figure for DragonPicture<'_> {
         Ok(())
     }
 }
+
+/// A board's four corners (m).
+type Outline = [(f64, f64); 4];
 
 /// A window of the plane ((x₀, x₁), (y₀, y₁)) (m).
 type Window = ((f64, f64), (f64, f64));

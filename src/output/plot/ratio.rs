@@ -3,7 +3,7 @@
 //! curve sampled finely around the peak, so the peak touches the limit), the
 //! limit drawn across.
 
-use super::figure::{draw_err, draw_legend, draw_mesh, render, Figure, ImageFormat, PlotError};
+use super::figure::{draw_err, draw_legend, draw_mesh, render, Chart, Figure, ImageFormat, PlotError};
 use crate::units::{MeterPerSecond, Second};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -127,8 +127,20 @@ impl RatioFigure<'_> {
                     .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], OTHERS.stroke_width(2)));
             }
         }
-        // The binding handle: the coarse samples outside the fine window, the
-        // fine curve inside it.
+        let line = self.binding_line(&in_span);
+        chart
+            .draw_series(std::iter::once(PathElement::new(line, PEAK.stroke_width(2))))
+            .map_err(draw_err)?
+            .label(format!("handle {} (binding)", self.0.peak_handle))
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], PEAK.stroke_width(2)));
+        self.draw_limit_and_peak(&mut chart, (t0, t1))?;
+        draw_legend(&mut chart, SeriesLabelPosition::LowerRight)?;
+        Ok(())
+    }
+
+    /// The binding handle's speed: the coarse samples outside the fine
+    /// window, the fine curve inside it, within the span.
+    fn binding_line(&self, in_span: &dyn Fn(f64) -> bool) -> Vec<(f64, f64)> {
         let (f0, f1) = match (self.0.peak_curve.first(), self.0.peak_curve.last()) {
             (Some(a), Some(b)) => (a.0, b.0),
             _ => (f64::INFINITY, f64::NEG_INFINITY),
@@ -144,11 +156,15 @@ impl RatioFigure<'_> {
             .filter(|p| in_span(p.0) && p.1.is_finite())
             .collect();
         line.sort_by(|a, b| a.0.total_cmp(&b.0));
-        chart
-            .draw_series(std::iter::once(PathElement::new(line, PEAK.stroke_width(2))))
-            .map_err(draw_err)?
-            .label(format!("handle {} (binding)", self.0.peak_handle))
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], PEAK.stroke_width(2)));
+        line
+    }
+
+    /// The speed limit across the span (s) and the peak, when inside it.
+    fn draw_limit_and_peak<DB: DrawingBackend>(
+        &self,
+        chart: &mut Chart<'_, DB>,
+        (t0, t1): (Second, Second),
+    ) -> Result<(), PlotError> {
         chart
             .draw_series(std::iter::once(PathElement::new(
                 vec![(t0, self.0.limit), (t1, self.0.limit)],
@@ -157,14 +173,13 @@ impl RatioFigure<'_> {
             .map_err(draw_err)?
             .label(format!("limit {} m/s", self.0.limit))
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], LIMIT.stroke_width(2)));
-        if in_span(self.0.peak.0) {
+        if self.0.peak.0 >= t0 && self.0.peak.0 <= t1 {
             chart
                 .draw_series(std::iter::once(Circle::new(self.0.peak, 6, LIMIT.filled())))
                 .map_err(draw_err)?
                 .label(format!("peak {:.6} m/s at t = {:.5} s", self.0.peak.1, self.0.peak.0))
                 .legend(|(x, y)| Circle::new((x + 10, y), 5, LIMIT.filled()));
         }
-        draw_legend(&mut chart, SeriesLabelPosition::LowerRight)?;
         Ok(())
     }
 }

@@ -112,6 +112,34 @@ fn dragon_file(
     ))
 }
 
+/// Question 4's marks: the turnaround circle, both arcs with their centres,
+/// and the entry, tangent and exit points.
+fn scurve_marks(scurve: &SCurveMarks) -> Vec<Mark> {
+    let r = scurve.circle_radius;
+    let mut marks = vec![Mark::Circle {
+        centre: (0.0, 0.0),
+        radius: r,
+        label: format!("turnaround circle, r = {r} m"),
+    }];
+    for (i, ((c, radius), arc)) in scurve.centres.iter().zip(scurve.radii).zip(&scurve.arcs).enumerate() {
+        marks.push(Mark::Curve {
+            points: arc.clone(),
+            label: format!("arc {}, R{} = {radius:.6} m", i + 1, i + 1),
+        });
+        marks.push(Mark::Point {
+            at: *c,
+            label: format!("C{}", i + 1),
+        });
+    }
+    for (p, label) in scurve.points.iter().zip(["entry", "tangent point", "exit"]) {
+        marks.push(Mark::Point {
+            at: *p,
+            label: label.to_string(),
+        });
+    }
+    marks
+}
+
 /// The study's own pictures as (file name, bytes), in `format`:
 /// `clearance` and `dragon_critical` (question 3); `scurve` and
 /// `shortening` (question 4); `speed_ratios` and `dragon_peak` (question 5).
@@ -140,27 +168,7 @@ pub fn study_pictures(
             shortening,
         } => {
             let r = scurve.circle_radius;
-            let mut marks = vec![Mark::Circle {
-                centre: (0.0, 0.0),
-                radius: r,
-                label: format!("turnaround circle, r = {r} m"),
-            }];
-            for (i, ((c, radius), arc)) in scurve.centres.iter().zip(scurve.radii).zip(&scurve.arcs).enumerate() {
-                marks.push(Mark::Curve {
-                    points: arc.clone(),
-                    label: format!("arc {}, R{} = {radius:.6} m", i + 1, i + 1),
-                });
-                marks.push(Mark::Point {
-                    at: *c,
-                    label: format!("C{}", i + 1),
-                });
-            }
-            for (p, label) in scurve.points.iter().zip(["entry", "tangent point", "exit"]) {
-                marks.push(Mark::Point {
-                    at: *p,
-                    label: label.to_string(),
-                });
-            }
+            let marks = scurve_marks(scurve);
             let m = 1.15 * r;
             files.push(dragon_file(
                 "scurve",

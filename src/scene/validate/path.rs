@@ -61,38 +61,38 @@ impl Checker<'_> {
                 closed,
                 laps,
                 lead_in,
-            } => {
-                if points.len() > 10_000 {
-                    return Err(self.err("path.points", "at most 10,000 points"));
-                }
-                self.count("path.laps", *laps, 1000)?;
-                for &(x, y) in points {
-                    self.num(
-                        "path.points",
-                        x,
-                        x.abs() <= MAX_SIZE,
-                        "coordinates must lie in -1e9..=1e9 m",
-                    )?;
-                    self.num(
-                        "path.points",
-                        y,
-                        y.abs() <= MAX_SIZE,
-                        "coordinates must lie in -1e9..=1e9 m",
-                    )?;
-                }
-                self.size("path.lead_in", *lead_in, true, "the lead-in")?;
-                let pts: Vec<nalgebra::Point2<f64>> =
-                    points.iter().map(|&(x, y)| nalgebra::Point2::new(x, y)).collect();
-                let opts = formations::SplineOptions {
-                    closed: *closed,
-                    laps: *laps,
-                    lead_in: *lead_in,
-                };
-                Ok(Box::new(
-                    formations::spline(&pts, opts).map_err(|e| self.formation_err(&e))?,
-                ))
+            } => self.spline(points, *closed, *laps, *lead_in),
+        }
+    }
+
+    /// A spline through at most 10,000 points of coordinates within ±1e9 m.
+    fn spline(
+        &self,
+        points: &[(f64, f64)],
+        closed: bool,
+        laps: u32,
+        lead_in: f64,
+    ) -> Result<Box<dyn Path>, SceneError> {
+        if points.len() > 10_000 {
+            return Err(self.err("path.points", "at most 10,000 points"));
+        }
+        self.count("path.laps", laps, 1000)?;
+        for &(x, y) in points {
+            for v in [x, y] {
+                self.num(
+                    "path.points",
+                    v,
+                    v.abs() <= MAX_SIZE,
+                    "coordinates must lie in -1e9..=1e9 m",
+                )?;
             }
         }
+        self.size("path.lead_in", lead_in, true, "the lead-in")?;
+        let pts: Vec<nalgebra::Point2<f64>> = points.iter().map(|&(x, y)| nalgebra::Point2::new(x, y)).collect();
+        let opts = formations::SplineOptions { closed, laps, lead_in };
+        Ok(Box::new(
+            formations::spline(&pts, opts).map_err(|e| self.formation_err(&e))?,
+        ))
     }
 
     pub(super) fn head_start(
