@@ -11,7 +11,7 @@ use crate::output::{
 };
 use crate::run::{check_engine_cost, run_analytic, run_engine_with_progress};
 use crate::scene::{load_scene, parse_set, read_scene_file, Labels, Override};
-use crate::sweep::{grid_size, sweep, sweep_csv, sweep_figure};
+use crate::sweep::{grid_size, parse_shard, sweep_merge, sweep_to_folder, ShardSpec, SweepDone};
 use anyhow::Context;
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -108,11 +108,29 @@ pub enum Command {
         #[arg(long, short)]
         out: PathBuf,
         /// Also print the sweep's CSV to stdout.
-        #[arg(long)]
+        #[arg(long, conflicts_with = "shard")]
         print: bool,
         /// No progress bar.
         #[arg(long, short)]
         quiet: bool,
+        /// Run only shard K of N (K from 1; point i goes to shard i mod N + 1)
+        /// into OUT/STEM-sweep/shard-K-of-N.csv; `env/N` takes K from
+        /// SLURM_ARRAY_TASK_ID (1 to N) or JOB_COMPLETION_INDEX (0 to N-1).
+        /// Merge the shards with `sweep-merge`. See docs/cluster.md.
+        #[arg(long, value_parser = parse_shard)]
+        shard: Option<ShardSpec>,
+        /// Continue a killed sweep or shard from the points already written.
+        #[arg(long)]
+        resume: bool,
+    },
+    /// Check the shards in a sweep folder (OUT/STEM-sweep) and write its
+    /// sweep.csv and sweep.svg, the bytes the unsharded sweep writes.
+    SweepMerge {
+        /// The sweep folder, OUT/STEM-sweep.
+        folder: PathBuf,
+        /// Also print the sweep's CSV to stdout.
+        #[arg(long)]
+        print: bool,
     },
 }
 
@@ -458,9 +476,14 @@ pub fn run() -> anyhow::Result<()> {
             out,
             print,
             quiet,
+            shard,
+            resume,
         } => {
             check_out_folder(&out).context("--out")?;
             let total = grid_size(&sets)?;
+            let shard = shard
+                .map(|s| s.resolve(total, &|v| std::env::var(v).ok()))
+                .transpose()?;
             let stem = scene
                 .file_stem()
                 .map_or("scene".into(), |s| s.to_string_lossy().into_owned());
@@ -468,25 +491,39 @@ pub fn run() -> anyhow::Result<()> {
             check_name(&name).with_context(|| format!("{}: its output folder {name}", scene.display()))?;
             let file = scene.display().to_string();
             let source = read_scene_file(&scene)?;
-            let bar = progress(total as u64, "grid points", quiet);
-            let points = sweep(&source, &file, &sets, &|| bar.inc(1))?;
+            let bar = progress(shard.map_or(total, |s| s.len(total)) as u64, "grid points", quiet);
+            let done = sweep_to_folder(&source, &file, &sets, &out.join(&name), shard, resume, &|n| bar.inc(n))?;
             bar.finish_and_clear();
-            let csv = sweep_csv(&points).context("writing sweep.csv")?;
-            let mut files = vec![("sweep.csv".to_string(), csv.clone())];
-            if points.len() > 1 {
-                files.push((
-                    "sweep.svg".to_string(),
-                    sweep_figure(&points).context("drawing sweep.svg")?,
-                ));
+            match done {
+                SweepDone::Shard(run) => eprintln!(
+                    "{} grid points in {} ({} found written)",
+                    run.points,
+                    run.path.display(),
+                    run.resumed
+                ),
+                SweepDone::Whole { run, csv } => {
+                    eprintln!(
+                        "{} grid points written to {}",
+                        run.points,
+                        out.join(&name).join("sweep.csv").display()
+                    );
+                    if print {
+                        print!("{}", String::from_utf8_lossy(&csv));
+                    }
+                }
             }
-            let dir = write_report(&out, &name, &files).context("writing the output")?;
+            Ok(())
+        }
+        Command::SweepMerge { folder, print } => {
+            let merged = sweep_merge(&folder)?;
             eprintln!(
-                "{} grid points written to {}",
-                points.len(),
-                dir.join("sweep.csv").display()
+                "{} shards, {} grid points merged into {}",
+                merged.shards,
+                merged.points,
+                folder.join("sweep.csv").display()
             );
             if print {
-                print!("{}", String::from_utf8_lossy(&csv));
+                print!("{}", String::from_utf8_lossy(&merged.csv));
             }
             Ok(())
         }

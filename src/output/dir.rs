@@ -450,6 +450,14 @@ fn is_suffix(s: &str) -> bool {
     s.len() == 6 && s.bytes().all(|b| b.is_ascii_alphanumeric())
 }
 
+/// Runs `write` holding the lock on `out` (see the module doc), for
+/// writers that put single files into a folder of `out` with
+/// [`write_file_atomic`](super::write_file_atomic) (the sweep merge).
+pub fn with_out_lock<T, E: From<OutputError>>(out: &Path, write: impl FnOnce() -> Result<T, E>) -> Result<T, E> {
+    let _lock = lock(out, LOCK_WAIT)?;
+    write()
+}
+
 /// The advisory lock on `out`, held until dropped; waits up to `wait` for
 /// another holder.
 #[cfg(unix)]

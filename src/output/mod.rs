@@ -19,8 +19,8 @@ pub use self::animate::{
 };
 pub use self::csv::trajectory_csv;
 pub use self::dir::{
-    check_name, check_out_folder, report_files, write_report, write_reports, OutputError, ReportFolder, LOCK_FILE,
-    LOCK_WAIT, MAX_NAME_BYTES,
+    check_name, check_out_folder, report_files, with_out_lock, write_report, write_reports, OutputError, ReportFolder,
+    LOCK_FILE, LOCK_WAIT, MAX_NAME_BYTES,
 };
 pub use self::file::{file_target, write_file_atomic};
 pub use self::files::{scene_files, FileOptions, FilesError};

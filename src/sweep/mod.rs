@@ -7,12 +7,30 @@
 //! [`SweepPoint`] (a few numbers) as soon as it is done, so the memory of a
 //! sweep is that of the points running at once plus a few numbers per point.
 //! Errors caused by a `--set` value name that `--set` argument.
+//!
+//! Beyond one machine (see `docs/cluster.md`): [`run_shard`] runs the
+//! `K`-th of `N` deterministic pieces of the grid ([`Shard`]), streaming
+//! each point to `OUT/STEM-sweep/shard-K-of-N.csv` as it finishes
+//! ([`shard_file`]) and resuming from the points already there;
+//! [`sweep_merge`] checks the shards and writes `sweep.csv` and `sweep.svg`.
+//! The unsharded sweep ([`sweep_to_folder`] without a shard) is shard 1 of 1
+//! merged, so the merged bytes are the unsharded bytes.
+
+mod merge;
+mod shard;
+pub mod shard_file;
+mod stream;
+
+pub use self::merge::{sweep_merge, Merged};
+pub use self::shard::{parse_shard, Shard, ShardError, ShardSpec, KUBERNETES_VAR, SLURM_VAR};
+pub use self::shard_file::{ShardFileError, ShardHeader};
+pub use self::stream::{run_shard, ShardDone};
 
 use crate::dragon::sat_gap;
 use crate::numeric::readable;
 use crate::output::Report;
 use crate::run::run_analytic;
-use crate::scene::{apply_overrides, check_scene, parse_config, Override, SceneError, MAX_SWEEP_POINTS};
+use crate::scene::{apply_overrides, check_scene, parse_config, Override, SceneConfig, SceneError, MAX_SWEEP_POINTS};
 use crate::units::{Meter, MeterPerSecond, Second};
 use rayon::prelude::*;
 
@@ -51,6 +69,26 @@ pub enum SweepError {
         value: f64,
         /// What is wrong, naming the field the models blame.
         message: String,
+    },
+    /// `--shard` cannot be used.
+    #[error(transparent)]
+    Shard(#[from] ShardError),
+    /// A shard file cannot be used.
+    #[error(transparent)]
+    ShardFile(#[from] ShardFileError),
+    /// The output cannot be written.
+    #[error(transparent)]
+    Output(#[from] crate::output::OutputError),
+    /// `sweep.csv` or `sweep.svg` cannot be made.
+    #[error("{0}")]
+    Write(String),
+    /// The shards in a folder cannot be merged.
+    #[error("{}: cannot merge: {}", dir.display(), problems.join("; "))]
+    Merge {
+        /// The sweep folder.
+        dir: std::path::PathBuf,
+        /// Every problem found, each naming its shard file.
+        problems: Vec<String>,
     },
     /// The grid has too many points.
     #[error("--set: the grid has {points:.3e} points ({counts}); at most {MAX_SWEEP_POINTS}")]
@@ -100,18 +138,76 @@ pub fn sweep(
     (0..n)
         .into_par_iter()
         .map(|k| {
-            let values = grid_point(overrides, k);
-            let config = apply_overrides(&base, &values).map_err(|(field, message)| SweepError::Set {
-                value: values.iter().find(|v| v.0 == field).map_or(f64::NAN, |v| v.1),
-                field,
-                message,
-            })?;
-            let scene = check_scene(config, source, file).map_err(|e| at_point(e, &values))?;
-            let report = run_analytic(&scene).map_err(|e| at_point(e, &values))?;
+            let point = run_point(&base, source, file, overrides, k)?;
             on_point();
-            Ok(figures(&report, values))
+            Ok(point)
         })
         .collect()
+}
+
+/// Runs grid point `index` of the scene `base` (parsed from `source`, from
+/// `file`).
+fn run_point(
+    base: &SceneConfig,
+    source: &str,
+    file: &str,
+    overrides: &[Override],
+    index: usize,
+) -> Result<SweepPoint, SweepError> {
+    let values = grid_point(overrides, index);
+    let config = apply_overrides(base, &values).map_err(|(field, message)| SweepError::Set {
+        value: values.iter().find(|v| v.0 == field).map_or(f64::NAN, |v| v.1),
+        field,
+        message,
+    })?;
+    let scene = check_scene(config, source, file).map_err(|e| at_point(e, &values))?;
+    let report = run_analytic(&scene).map_err(|e| at_point(e, &values))?;
+    Ok(figures(&report, values))
+}
+
+/// What [`sweep_to_folder`] did.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SweepDone {
+    /// One shard ran; its file is complete.
+    Shard(ShardDone),
+    /// The whole grid ran and `sweep.csv` (and `sweep.svg`) were written.
+    Whole {
+        /// The shard-1-of-1 run.
+        run: ShardDone,
+        /// The bytes of `sweep.csv`.
+        csv: Vec<u8>,
+    },
+}
+
+/// The `sweep` command: runs `shard` of the grid (or, with `None`, the whole
+/// grid as shard 1 of 1 and then writes `sweep.csv` and `sweep.svg`) into the
+/// sweep folder `dir` (`OUT/STEM-sweep`), streaming, with `resume`
+/// continuing from the points already written.
+pub fn sweep_to_folder(
+    source: &str,
+    file: &str,
+    overrides: &[Override],
+    dir: &std::path::Path,
+    shard: Option<Shard>,
+    resume: bool,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Result<SweepDone, SweepError> {
+    let run = run_shard(
+        source,
+        file,
+        overrides,
+        shard.unwrap_or(Shard::WHOLE),
+        dir,
+        resume,
+        progress,
+    )?;
+    if shard.is_some() {
+        return Ok(SweepDone::Shard(run));
+    }
+    let header = ShardHeader::new(source, overrides, grid_size(overrides)?, Shard::WHOLE);
+    let points = merge::read_points(dir, &header, std::slice::from_ref(&run.path))?;
+    let csv = merge::write_sweep(dir, &points)?;
+    Ok(SweepDone::Whole { run, csv })
 }
 
 /// An error at a grid point: blamed on the `--set` whose field it names

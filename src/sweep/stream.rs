@@ -1,0 +1,218 @@
+//! Runs one shard of a sweep, streaming each point to the shard's file as
+//! it finishes, and resuming from the points already there.
+//!
+//! **What "already written" means.** Points run in parallel and finish in
+//! any order, so the file is not a prefix of the grid: each line carries its
+//! grid index, and the points done are the set of indices on complete
+//! lines. `--resume` reads that set (one bit per point of the shard, so the
+//! memory is bounded by the grid limit), cuts off a torn last line, and runs
+//! only the points not in it, appending. Nothing is kept in memory per
+//! finished point: a shard of any size within the limits runs in the
+//! memory of the points running at once.
+//!
+//! Without `--resume` an existing shard file is started over (only if it
+//! is one this tool wrote). With it, a shard file of another sweep (another
+//! scene text, other `--set` values, another split) is refused: resuming it
+//! would mix two sweeps.
+//!
+//! A running shard holds an advisory lock (`flock`) on its file, so that a
+//! task started twice (a scheduler's requeue while the first still runs)
+//! fails at once instead of writing the same points twice.
+
+use super::shard_file::{io, point_line, read_shard, ShardFileError, ShardHeader};
+use super::{grid_size, run_point, Shard, SweepError};
+use crate::scene::{parse_config, Override};
+use rayon::prelude::*;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+
+/// What a shard run did.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ShardDone {
+    /// The shard file.
+    pub path: PathBuf,
+    /// Points in the shard.
+    pub points: usize,
+    /// Points found already written (with `--resume`).
+    pub resumed: usize,
+    /// Whether a torn last line was cut off.
+    pub torn: bool,
+}
+
+/// Makes the sweep's folder `dir` if missing; an existing one must be a
+/// real folder (not a link, not a file). Returns the folders it made,
+/// innermost first.
+fn sweep_folder(dir: &Path) -> Result<Vec<PathBuf>, ShardFileError> {
+    match dir.symlink_metadata() {
+        Ok(m) if m.is_dir() => Ok(Vec::new()),
+        Ok(m) => Err(ShardFileError::NotOurs {
+            path: dir.to_path_buf(),
+            why: format!("is {}, not a sweep's output folder", file_kind(&m)),
+        }),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            let made: Vec<PathBuf> = dir
+                .ancestors()
+                .take_while(|d| !d.as_os_str().is_empty() && d.symlink_metadata().is_err())
+                .map(Path::to_path_buf)
+                .collect();
+            std::fs::create_dir_all(dir).map_err(io(dir))?;
+            Ok(made)
+        }
+        Err(e) => Err(io(dir)(e)),
+    }
+}
+
+/// What a file is, for messages.
+pub(super) fn file_kind(m: &std::fs::Metadata) -> &'static str {
+    let t = m.file_type();
+    if t.is_symlink() {
+        "a symbolic link"
+    } else if t.is_dir() {
+        "a folder"
+    } else if t.is_file() {
+        "a regular file"
+    } else {
+        "not a regular file"
+    }
+}
+
+/// Opens the shard file for reading and appending, never through a link
+/// and never onto something that is not a regular file, and locks it.
+fn open_shard(path: &Path) -> Result<std::fs::File, ShardFileError> {
+    if let Ok(m) = path.symlink_metadata() {
+        if !m.is_file() {
+            return Err(ShardFileError::NotOurs {
+                path: path.to_path_buf(),
+                why: format!("is {}, not a shard file", file_kind(&m)),
+            });
+        }
+    }
+    let mut options = std::fs::OpenOptions::new();
+    options.read(true).append(true).create(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt as _;
+        options.custom_flags(rustix::fs::OFlags::NOFOLLOW.bits() as i32);
+    }
+    let file = options.open(path).map_err(io(path))?;
+    #[cfg(unix)]
+    match rustix::fs::flock(&file, rustix::fs::FlockOperation::NonBlockingLockExclusive) {
+        Ok(()) => {}
+        Err(rustix::io::Errno::WOULDBLOCK) => {
+            return Err(ShardFileError::Busy {
+                path: path.to_path_buf(),
+            })
+        }
+        Err(e) => return Err(io(path)(e.into())),
+    }
+    Ok(file)
+}
+
+/// Runs shard `shard` of the sweep of the scene text `source` (from `file`)
+/// over `overrides`, streaming its points to `dir/shard-K-of-N.csv` (see
+/// the module doc); with `resume`, only the points not already there.
+/// `progress` is told how many points are done: first those found, then one
+/// at a time.
+pub fn run_shard(
+    source: &str,
+    file: &str,
+    overrides: &[Override],
+    shard: Shard,
+    dir: &Path,
+    resume: bool,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Result<ShardDone, SweepError> {
+    let grid = grid_size(overrides)?;
+    let shard = shard.check(grid)?;
+    let base = parse_config(source, file)?;
+    let header = ShardHeader::new(source, overrides, grid, shard);
+    let made = sweep_folder(dir)?;
+    let path = dir.join(shard.file_name());
+    let existed = path.symlink_metadata().is_ok();
+    let out = open_shard(&path)?;
+    // One bit per point of the shard: which are on complete lines.
+    let mut done = vec![false; shard.len(grid)];
+    let found = read_shard(&path, &mut |index, _, _| {
+        if resume {
+            if !shard.holds(index) || index >= grid {
+                return Err(format!(
+                    "grid point {index} is not one of shard {} of {}",
+                    shard.k, shard.n
+                ));
+            }
+            let slot = &mut done[index / shard.n];
+            if std::mem::replace(slot, true) {
+                return Err(format!("grid point {index} is written twice"));
+            }
+        }
+        Ok(())
+    });
+    let (keep, resumed, torn) = match found {
+        Ok(read) if resume => match &read.header {
+            Some(h) => {
+                if let Some(why) = header
+                    .differs(h)
+                    .or_else(|| (h.shard != header.shard).then(|| format!("shard {} (not {})", h.shard, header.shard)))
+                {
+                    return Err(ShardFileError::NotOurs {
+                        path,
+                        why: format!(
+                            "was written for another sweep: {why}; run without --resume to start this shard over"
+                        ),
+                    }
+                    .into());
+                }
+                (read.whole_bytes, read.points, read.torn)
+            }
+            None => (0, 0, read.torn),
+        },
+        // Started over: the file is one this tool wrote (or empty).
+        Ok(_) => (0, 0, false),
+        // Damage is only fatal when resuming; a fresh start replaces it.
+        Err(ShardFileError::Damaged { .. }) if !resume => (0, 0, false),
+        Err(e) => return Err(e.into()),
+    };
+    out.set_len(keep).map_err(io(&path))?;
+    if keep == 0 {
+        (&out).write_all(header.lines().as_bytes()).map_err(io(&path))?;
+    }
+    progress(resumed as u64);
+    let todo: Vec<usize> = shard
+        .indices(grid)
+        .zip(&done)
+        .filter(|(_, &d)| !d)
+        .map(|(i, _)| i)
+        .collect();
+    drop(done);
+    let writer = std::sync::Mutex::new(&out);
+    let ran = todo.into_par_iter().try_for_each(|index| {
+        let point = run_point(&base, source, file, overrides, index)?;
+        let line = point_line(index, &point);
+        // One write per line, so a kill tears at most the last.
+        let mut w = writer.lock().unwrap_or_else(|e| e.into_inner());
+        w.write_all(line.as_bytes()).map_err(io(&path))?;
+        drop(w);
+        progress(1);
+        Ok::<(), SweepError>(())
+    });
+    if let Err(e) = ran {
+        // A fresh run that fails (bad input at a grid point, not a kill)
+        // leaves nothing: its file and the folders it made go. A resumed
+        // run keeps the earlier work.
+        if !resume || !existed {
+            drop(out);
+            let _ = std::fs::remove_file(&path);
+            for d in &made {
+                let _ = std::fs::remove_dir(d);
+            }
+        }
+        return Err(e);
+    }
+    out.sync_all().map_err(io(&path))?;
+    Ok(ShardDone {
+        path,
+        points: shard.len(grid),
+        resumed,
+        torn,
+    })
+}
