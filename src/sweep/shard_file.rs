@@ -419,6 +419,38 @@ pub fn read_shard(
     })
 }
 
+/// A shard file's header alone (`None` for an empty file or a torn header).
+pub fn read_header(path: &Path) -> Result<Option<ShardHeader>, ShardFileError> {
+    use std::io::BufRead as _;
+    let file = std::fs::File::open(path).map_err(io(path))?;
+    let mut r = std::io::BufReader::new(file);
+    let mut first = Vec::new();
+    std::io::Read::take(&mut r, MAX_HEADER_BYTES as u64 + 1)
+        .read_until(b'\n', &mut first)
+        .map_err(io(path))?;
+    if first.is_empty() {
+        return Ok(None);
+    }
+    let magic = HEADER_MAGIC.as_bytes();
+    if !first.starts_with(magic) && !magic.starts_with(&first) {
+        return Err(ShardFileError::NotOurs {
+            path: path.to_path_buf(),
+            why: "does not start with a shard header, so it is not a shard this tool wrote".into(),
+        });
+    }
+    if !first.ends_with(b"\n") {
+        return Ok(None);
+    }
+    let text = String::from_utf8_lossy(&first[magic.len()..first.len() - 1]).into_owned();
+    serde_json::from_str(&text)
+        .map(Some)
+        .map_err(|e| ShardFileError::Damaged {
+            path: path.to_path_buf(),
+            line: 1,
+            why: format!("the header does not read: {e}"),
+        })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

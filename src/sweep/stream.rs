@@ -19,7 +19,7 @@
 //! task started twice (a scheduler's requeue while the first still runs)
 //! fails at once instead of writing the same points twice.
 
-use super::shard_file::{io, point_line, read_shard, ShardFileError, ShardHeader};
+use super::shard_file::{io, point_line, read_header, read_shard, ShardFileError, ShardHeader};
 use super::{grid_size, run_point, Shard, SweepError};
 use crate::scene::{parse_config, Override};
 use rayon::prelude::*;
@@ -130,6 +130,21 @@ pub fn run_shard(
     let path = dir.join(shard.file_name());
     let existed = path.symlink_metadata().is_ok();
     let out = open_shard(&path)?;
+    // A shard file of another sweep is refused before its points are read.
+    if resume {
+        if let Some(h) = read_header(&path)? {
+            if let Some(why) = header
+                .differs(&h)
+                .or_else(|| (h.shard != header.shard).then(|| format!("shard {} (not {})", h.shard, header.shard)))
+            {
+                return Err(ShardFileError::NotOurs {
+                    path,
+                    why: format!("was written for another sweep: {why}; run without --resume to start this shard over"),
+                }
+                .into());
+            }
+        }
+    }
     // One bit per point of the shard: which are on complete lines.
     let mut done = vec![false; shard.len(grid)];
     let found = read_shard(&path, &mut |index, _, _| {
@@ -148,24 +163,8 @@ pub fn run_shard(
         Ok(())
     });
     let (keep, resumed, torn) = match found {
-        Ok(read) if resume => match &read.header {
-            Some(h) => {
-                if let Some(why) = header
-                    .differs(h)
-                    .or_else(|| (h.shard != header.shard).then(|| format!("shard {} (not {})", h.shard, header.shard)))
-                {
-                    return Err(ShardFileError::NotOurs {
-                        path,
-                        why: format!(
-                            "was written for another sweep: {why}; run without --resume to start this shard over"
-                        ),
-                    }
-                    .into());
-                }
-                (read.whole_bytes, read.points, read.torn)
-            }
-            None => (0, 0, read.torn),
-        },
+        Ok(read) if resume && read.header.is_some() => (read.whole_bytes, read.points, read.torn),
+        Ok(read) if resume => (0, 0, read.torn),
         // Started over: the file is one this tool wrote (or empty).
         Ok(_) => (0, 0, false),
         // Damage is only fatal when resuming; a fresh start replaces it.
