@@ -459,7 +459,7 @@ mod tests {
     fn point_lines_read_back_bit_for_bit() {
         let fields = vec!["path.pitch".to_string(), "head.speed".to_string()];
         for (t, boards, gap) in [
-            (Some(412.473_838_123_456_78), Some((1, 9)), 0.0),
+            (Some(412.473_838_123_456_8), Some((1, 9)), 0.0),
             (None, None, 1.0 / 3.0),
             (None, None, f64::INFINITY),
         ] {
