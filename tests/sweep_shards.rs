@@ -66,22 +66,17 @@ fn merge(dir: &Path) -> String {
     }
 }
 
+/// `sweep SCENE --set SET --out OUT EXTRA…`.
+fn sweep_args<'a>(scene: &'a str, set: &'a str, out: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
+    let mut args = vec!["sweep", scene, "--set", set, "--out", out];
+    args.extend_from_slice(extra);
+    args
+}
+
 /// Runs shard `k` of `n` of `set` into `out`.
 fn shard(out: &Path, set: &str, k: usize, n: usize) {
     let spec = format!("{k}/{n}");
-    ok(
-        &[
-            "sweep",
-            SCENE,
-            "--set",
-            set,
-            "--out",
-            out.to_str().unwrap(),
-            "--shard",
-            &spec,
-        ],
-        &[],
-    );
+    ok(&sweep_args(SCENE, set, out.to_str().unwrap(), &["--shard", &spec]), &[]);
 }
 
 /// The in-memory sweep's `sweep.csv` and `sweep.svg`.
@@ -107,10 +102,7 @@ fn one_three_and_seven_shards_merge_into_the_unsharded_bytes() {
     let want = truth(PITCHES);
     let tmp = tempfile::tempdir().unwrap();
     let whole = tmp.path().join("whole");
-    ok(
-        &["sweep", SCENE, "--set", PITCHES, "--out", whole.to_str().unwrap()],
-        &[],
-    );
+    ok(&sweep_args(SCENE, PITCHES, whole.to_str().unwrap(), &[]), &[]);
     assert_bytes(&folder(&whole), &want, "unsharded");
     for n in [1, 3, 7] {
         let out = tmp.path().join(format!("n{n}"));
@@ -129,7 +121,7 @@ fn env_shards_take_slurm_from_one_and_kubernetes_from_zero() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("out");
     let o = out.to_str().unwrap();
-    let args = ["sweep", SCENE, "--set", PITCHES, "--out", o, "--shard", "env/3"];
+    let args = sweep_args(SCENE, PITCHES, o, &["--shard", "env/3"]);
     ok(&args, &[("SLURM_ARRAY_TASK_ID", "1")]);
     ok(&args, &[("JOB_COMPLETION_INDEX", "1")]);
     ok(&args, &[("SLURM_ARRAY_TASK_ID", "3"), ("JOB_COMPLETION_INDEX", "0")]);
@@ -153,7 +145,7 @@ fn env_shards_take_slurm_from_one_and_kubernetes_from_zero() {
     assert!(e.contains("SLURM_ARRAY_TASK_ID=0 is out of range 1 to 3"), "{e}");
     let e = fails(&args, &[("JOB_COMPLETION_INDEX", "3")]);
     assert!(e.contains("JOB_COMPLETION_INDEX=3 is out of range 0 to 2"), "{e}");
-    let e = fails(&["sweep", SCENE, "--set", PITCHES, "--out", o, "--shard", "1/14"], &[]);
+    let e = fails(&sweep_args(SCENE, PITCHES, o, &["--shard", "1/14"]), &[]);
     assert!(e.contains("the grid has 13 points, so at most 13 shards"), "{e}");
 }
 
@@ -200,10 +192,7 @@ fn a_shard_killed_midway_and_resumed_gives_the_same_bytes() {
     let mut bytes = std::fs::read(&file).unwrap();
     bytes.extend_from_slice(b"7,0.447,41");
     std::fs::write(&file, &bytes).unwrap();
-    ok(
-        &["sweep", SCENE, "--set", set, "--out", o, "--shard", "2/2", "--resume"],
-        &[],
-    );
+    ok(&sweep_args(SCENE, set, o, &["--shard", "2/2", "--resume"]), &[]);
     assert_eq!(points_in(&file), 60);
     // Shard 1 killed by truncation inside a line, then resumed twice (the
     // second resume finds everything done).
@@ -213,36 +202,19 @@ fn a_shard_killed_midway_and_resumed_gives_the_same_bytes() {
     std::fs::write(folder(&out).join("shard-1-of-2.csv"), &full[..cut]).unwrap();
     assert!(merge(&folder(&out)).contains("shard-1-of-2.csv: holds"));
     for _ in 0..2 {
-        ok(
-            &["sweep", SCENE, "--set", set, "--out", o, "--shard", "1/2", "--resume"],
-            &[],
-        );
+        ok(&sweep_args(SCENE, set, o, &["--shard", "1/2", "--resume"]), &[]);
     }
     assert_eq!(points_in(&folder(&out).join("shard-1-of-2.csv")), 61);
     assert_eq!(merge(&folder(&out)), "");
     assert_bytes(&folder(&out), &truth(set), "killed and resumed");
     // The unsharded sweep resumes too.
     let whole = tmp.path().join("whole");
-    ok(
-        &["sweep", SCENE, "--set", PITCHES, "--out", whole.to_str().unwrap()],
-        &[],
-    );
+    ok(&sweep_args(SCENE, PITCHES, whole.to_str().unwrap(), &[]), &[]);
     let one = folder(&whole).join("shard-1-of-1.csv");
     let full = std::fs::read(&one).unwrap();
     std::fs::write(&one, &full[..full.len() / 2]).unwrap();
     std::fs::remove_file(folder(&whole).join("sweep.csv")).unwrap();
-    ok(
-        &[
-            "sweep",
-            SCENE,
-            "--set",
-            PITCHES,
-            "--out",
-            whole.to_str().unwrap(),
-            "--resume",
-        ],
-        &[],
-    );
+    ok(&sweep_args(SCENE, PITCHES, whole.to_str().unwrap(), &["--resume"]), &[]);
     assert_bytes(&folder(&whole), &truth(PITCHES), "unsharded, resumed");
 }
 
@@ -286,16 +258,12 @@ fn merge_refuses_missing_duplicated_foreign_and_unfinished_shards() {
     std::fs::write(&edited, std::fs::read_to_string(SCENE).unwrap() + "\n// edited\n").unwrap();
     let spare = tmp.path().join("spare");
     ok(
-        &[
-            "sweep",
+        &sweep_args(
             edited.to_str().unwrap(),
-            "--set",
             PITCHES,
-            "--out",
             spare.to_str().unwrap(),
-            "--shard",
-            "3/3",
-        ],
+            &["--shard", "3/3"],
+        ),
         &[],
     );
     std::fs::copy(folder(&spare).join("shard-3-of-3.csv"), &three).unwrap();
@@ -321,32 +289,17 @@ fn merge_refuses_missing_duplicated_foreign_and_unfinished_shards() {
     );
     // Resuming it from another sweep's command line is refused.
     let e = fails(
-        &[
-            "sweep",
+        &sweep_args(
             SCENE,
-            "--set",
             "path.pitch=0.44:0.56:0.02",
-            "--out",
             out.to_str().unwrap(),
-            "--shard",
-            "3/3",
-            "--resume",
-        ],
+            &["--shard", "3/3", "--resume"],
+        ),
         &[],
     );
     assert!(e.contains("was written for another sweep: other --set values"), "{e}");
     ok(
-        &[
-            "sweep",
-            SCENE,
-            "--set",
-            PITCHES,
-            "--out",
-            out.to_str().unwrap(),
-            "--shard",
-            "3/3",
-            "--resume",
-        ],
+        &sweep_args(SCENE, PITCHES, out.to_str().unwrap(), &["--shard", "3/3", "--resume"]),
         &[],
     );
     assert_eq!(merge(&dir), "");
@@ -357,17 +310,7 @@ fn merge_refuses_missing_duplicated_foreign_and_unfinished_shards() {
 fn a_sweep_that_fails_at_a_grid_point_leaves_nothing() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("out");
-    let e = fails(
-        &[
-            "sweep",
-            SCENE,
-            "--set",
-            "path.pitch=0.5,-1",
-            "--out",
-            out.to_str().unwrap(),
-        ],
-        &[],
-    );
+    let e = fails(&sweep_args(SCENE, "path.pitch=0.5,-1", out.to_str().unwrap(), &[]), &[]);
     assert!(e.contains("--set path.pitch=-1"), "{e}");
     assert!(!out.exists(), "a failed sweep left {}", out.display());
 }

@@ -379,7 +379,7 @@ fn check_replaceable(dest: &Path) -> Result<(), OutputError> {
 }
 
 /// What a non-regular file is, for messages.
-pub(super) fn kind(m: &std::fs::Metadata) -> &'static str {
+pub(crate) fn kind(m: &std::fs::Metadata) -> &'static str {
     let t = m.file_type();
     #[cfg(unix)]
     {

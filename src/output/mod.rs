@@ -18,6 +18,7 @@ pub use self::animate::{
     DEFAULT_MAX_FRAMES,
 };
 pub use self::csv::trajectory_csv;
+pub(crate) use self::dir::kind;
 pub use self::dir::{
     check_name, check_out_folder, report_files, with_out_lock, write_report, write_reports, OutputError, ReportFolder,
     LOCK_FILE, LOCK_WAIT, MAX_NAME_BYTES,

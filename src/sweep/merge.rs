@@ -26,9 +26,8 @@
 //! [`MAX_SWEEP_POINTS`]: crate::scene::MAX_SWEEP_POINTS
 
 use super::shard_file::{io, read_header, read_shard, ShardFileError, ShardHeader};
-use super::stream::file_kind;
 use super::{sweep_csv, sweep_figure, Shard, SweepError, SweepPoint};
-use crate::output::{with_out_lock, write_file_atomic, OutputError};
+use crate::output::{kind, with_out_lock, write_file_atomic, OutputError};
 use crate::scene::MAX_SWEEP_POINTS;
 use std::path::{Path, PathBuf};
 
@@ -97,7 +96,7 @@ fn check_shards(dir: &Path) -> Result<(ShardHeader, Vec<PathBuf>), SweepError> {
         match path.metadata() {
             Ok(m) if m.is_file() => {}
             Ok(m) => {
-                problems.push(format!("{name}: is {}, not a shard file", file_kind(&m)));
+                problems.push(format!("{name}: is {}, not a shard file", kind(&m)));
                 continue;
             }
             Err(e) => {
@@ -249,7 +248,7 @@ pub(super) fn write_sweep(dir: &Path, points: &[SweepPoint]) -> Result<Vec<u8>, 
             if !m.is_file() {
                 return Err(OutputError::NotOurs {
                     path: p.clone(),
-                    why: format!("is {}, not a file this tool wrote", file_kind(&m)),
+                    why: format!("is {}, not a file this tool wrote", kind(&m)),
                 }
                 .into());
             }

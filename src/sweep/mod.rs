@@ -326,18 +326,7 @@ pub fn sweep_csv(points: &[SweepPoint]) -> Result<Vec<u8>, csv::Error> {
         .first()
         .map(|p| p.values.iter().map(|(f, _)| f.clone()).collect())
         .unwrap_or_default();
-    header.extend(
-        [
-            "collision_time",
-            "colliding_board_a",
-            "colliding_board_b",
-            "min_separation",
-            "peak_speed",
-            "peak_handle",
-            "peak_time",
-        ]
-        .map(String::from),
-    );
+    header.extend(shard_file::FIGURE_COLUMNS.map(String::from));
     w.write_record(&header)?;
     let opt = |x: Option<String>| x.unwrap_or_default();
     for p in points {

@@ -21,6 +21,7 @@
 
 use super::shard_file::{io, point_line, read_header, read_shard, ShardFileError, ShardHeader};
 use super::{grid_size, run_point, Shard, SweepError};
+use crate::output::kind;
 use crate::scene::{parse_config, Override};
 use rayon::prelude::*;
 use std::io::Write as _;
@@ -47,7 +48,7 @@ fn sweep_folder(dir: &Path) -> Result<Vec<PathBuf>, ShardFileError> {
         Ok(m) if m.is_dir() => Ok(Vec::new()),
         Ok(m) => Err(ShardFileError::NotOurs {
             path: dir.to_path_buf(),
-            why: format!("is {}, not a sweep's output folder", file_kind(&m)),
+            why: format!("is {}, not a sweep's output folder", kind(&m)),
         }),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
             let made: Vec<PathBuf> = dir
@@ -62,20 +63,6 @@ fn sweep_folder(dir: &Path) -> Result<Vec<PathBuf>, ShardFileError> {
     }
 }
 
-/// What a file is, for messages.
-pub(super) fn file_kind(m: &std::fs::Metadata) -> &'static str {
-    let t = m.file_type();
-    if t.is_symlink() {
-        "a symbolic link"
-    } else if t.is_dir() {
-        "a folder"
-    } else if t.is_file() {
-        "a regular file"
-    } else {
-        "not a regular file"
-    }
-}
-
 /// Opens the shard file for reading and appending, never through a link
 /// and never onto something that is not a regular file, and locks it.
 fn open_shard(path: &Path) -> Result<std::fs::File, ShardFileError> {
@@ -83,7 +70,7 @@ fn open_shard(path: &Path) -> Result<std::fs::File, ShardFileError> {
         if !m.is_file() {
             return Err(ShardFileError::NotOurs {
                 path: path.to_path_buf(),
-                why: format!("is {}, not a shard file", file_kind(&m)),
+                why: format!("is {}, not a shard file", kind(&m)),
             });
         }
     }
