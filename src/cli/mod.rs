@@ -4,6 +4,7 @@
 use crate::numeric::readable_numbers;
 use crate::output::{ImageFormat, Labels};
 use crate::scene::{parse_set, Override};
+use crate::sweep::{parse_shard, ShardSpec};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 
@@ -116,11 +117,29 @@ pub enum Command {
         #[arg(long, short)]
         out: PathBuf,
         /// Also print the sweep's CSV to stdout.
-        #[arg(long)]
+        #[arg(long, conflicts_with = "shard")]
         print: bool,
         /// No progress bar.
         #[arg(long, short)]
         quiet: bool,
+        /// Run only shard K of N (K from 1; point i goes to shard i mod N + 1)
+        /// into OUT/STEM-sweep/shard-K-of-N.csv; `env/N` takes K from
+        /// SLURM_ARRAY_TASK_ID (1 to N) or JOB_COMPLETION_INDEX (0 to N-1).
+        /// Merge the shards with `sweep-merge`. See docs/cluster.md.
+        #[arg(long, value_parser = parse_shard)]
+        shard: Option<ShardSpec>,
+        /// Continue a killed sweep or shard from the points already written.
+        #[arg(long)]
+        resume: bool,
+    },
+    /// Check the shards in a sweep folder (OUT/STEM-sweep) and write its
+    /// sweep.csv and sweep.svg, the bytes the unsharded sweep writes.
+    SweepMerge {
+        /// The sweep folder, OUT/STEM-sweep.
+        folder: PathBuf,
+        /// Also print the sweep's CSV to stdout.
+        #[arg(long)]
+        print: bool,
     },
 }
 
@@ -187,7 +206,10 @@ pub fn run() -> anyhow::Result<()> {
             out,
             print,
             quiet,
-        } => commands::sweep(&scene, &sets, &out, print, quiet),
+            shard,
+            resume,
+        } => commands::sweep(&scene, &sets, &out, shard, resume, print, quiet),
+        Command::SweepMerge { folder, print } => commands::sweep_merge(&folder, print),
     }
 }
 

@@ -71,7 +71,7 @@ pub fn check_out_folder(out: &Path) -> Result<(), OutputError> {
 }
 
 /// What a non-regular file is, for messages.
-pub(in crate::output) fn kind(m: &std::fs::Metadata) -> &'static str {
+pub(crate) fn kind(m: &std::fs::Metadata) -> &'static str {
     let t = m.file_type();
     #[cfg(unix)]
     {
