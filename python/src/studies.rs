@@ -1,0 +1,198 @@
+//! `benchdragon.compare(scene)` and `benchdragon.sweep(scene, grid)`: the
+//! command line's `compare` and `sweep`, returning arrays and dicts.
+
+use crate::error::{scene_error, sweep_error};
+use crate::interrupt::run_interruptible;
+use crate::result::PyRunResult;
+use crate::scene::{check_values, PyScene};
+use benchdragon::compare::{compare_states, locate};
+use benchdragon::run::{run_analytic, run_engine_with_progress};
+use benchdragon::scene::{Override, SceneError as RustSceneError};
+use benchdragon::sweep::{grid_size, sweep as rust_sweep, SweepError, SweepPoint};
+use numpy::{PyArray1, PyArrayMethods};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::sync::Arc;
+use std::time::Instant;
+
+/// Runs `scene` with both models on its samples and measures the engine
+/// against the analytic model at the instants both hold, as `benchdragon
+/// compare` does. Returns a dict: `analytic` and `engine` (the two
+/// `Result`s), `t` (N,), `position_error` (N, H, m) and `speed_error`
+/// (N, H, engine − analytic, m/s), `max_position_error`,
+/// `rms_position_error`, `max_speed_error`, `max_position_error_at` and
+/// `max_speed_error_at` (where on the path: t, handle, s, curvature), and
+/// the engine's `max_joint_error`, `max_path_error`, `engine_steps`.
+/// Ctrl-C stops the engine run (`KeyboardInterrupt`).
+#[pyfunction]
+pub fn compare<'py>(py: Python<'py>, scene: &PyScene) -> PyResult<Bound<'py, PyDict>> {
+    let checked = Arc::clone(&scene.scene);
+    let (runs, seconds) = run_interruptible(py, |cancel| {
+        let start = Instant::now();
+        let runs = run_analytic(&checked).and_then(|a| {
+            let a_seconds = start.elapsed().as_secs_f64();
+            run_engine_with_progress(&checked, &|_| (), cancel).map(|(e, figures)| (a, a_seconds, e, figures))
+        });
+        (runs, start.elapsed().as_secs_f64())
+    })?;
+    let (analytic, analytic_seconds, engine, figures) = runs.map_err(|e| scene_error(py, e))?;
+    // The instants both runs hold.
+    let (a, e): (Vec<_>, Vec<_>) = analytic
+        .states
+        .iter()
+        .filter_map(|a| {
+            engine
+                .states
+                .iter()
+                .find(|e| (e.t - a.t).abs() < 1e-9)
+                .map(|e| (a.clone(), e.clone()))
+        })
+        .unzip();
+    let c = compare_states(&a, &e);
+    let path = checked.path.as_ref();
+    let site = |row: Option<benchdragon::compare::ComparisonRow>,
+                error: fn(&benchdragon::compare::ComparisonRow) -> f64| {
+        row.and_then(|r| locate(path, &a, &r, error(&r)))
+            .map(|s| serde_json::to_value(s).unwrap_or(serde_json::Value::Null))
+            .unwrap_or(serde_json::Value::Null)
+    };
+    let worst_position = site(c.worst_position, |r| r.position_error);
+    let worst_speed = site(c.worst_speed, |r| r.speed_error.abs());
+    let n = c.per_time.len();
+    let handles = if n == 0 { 0 } else { c.rows.len() / n };
+    let t: Vec<f64> = c.per_time.iter().map(|p| p.0).collect();
+    let position: Vec<f64> = c.rows.iter().map(|r| r.position_error).collect();
+    let speed: Vec<f64> = c.rows.iter().map(|r| r.speed_error).collect();
+    let out = PyDict::new(py);
+    out.set_item("t", PyArray1::from_vec(py, t))?;
+    out.set_item(
+        "position_error",
+        PyArray1::from_vec(py, position).reshape([n, handles])?,
+    )?;
+    out.set_item("speed_error", PyArray1::from_vec(py, speed).reshape([n, handles])?)?;
+    out.set_item("max_position_error", c.max_position_error)?;
+    out.set_item("rms_position_error", c.rms_position_error)?;
+    out.set_item("max_speed_error", c.max_speed_error)?;
+    out.set_item("max_position_error_at", crate::json::to_python(py, &worst_position)?)?;
+    out.set_item("max_speed_error_at", crate::json::to_python(py, &worst_speed)?)?;
+    out.set_item("max_joint_error", figures.max_joint_error)?;
+    out.set_item("max_path_error", figures.max_path_error)?;
+    out.set_item("engine_steps", figures.steps)?;
+    out.set_item(
+        "analytic",
+        PyRunResult::new(py, analytic, Arc::clone(&checked), analytic_seconds)?,
+    )?;
+    out.set_item(
+        "engine",
+        PyRunResult::new(py, engine, Arc::clone(&checked), seconds - analytic_seconds)?,
+    )?;
+    Ok(out)
+}
+
+/// Grid points run at once between two looks at Ctrl-C, per core.
+const POINTS_PER_CORE: usize = 4;
+
+/// The sweep of `overrides` (the scene's own `set`s first, one value each),
+/// in chunks of the first swept field's values so that a cancelled token
+/// stops it between chunks; the points in the order of the whole grid.
+fn chunked_sweep(
+    source: &str,
+    file: &str,
+    fixed: &[Override],
+    swept: &[Override],
+    cancel: &benchdragon::cancel::CancelToken,
+) -> Result<Vec<SweepPoint>, SweepError> {
+    let all: Vec<Override> = fixed.iter().chain(swept).cloned().collect();
+    let total = grid_size(&all)?;
+    let first = &swept[0];
+    let rest = (total / first.values.len().max(1)).max(1);
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let per_chunk = (POINTS_PER_CORE * cores).div_ceil(rest).max(1);
+    let mut points = Vec::with_capacity(total);
+    for values in first.values.chunks(per_chunk) {
+        if cancel.is_cancelled() {
+            return Err(SweepError::Scene(RustSceneError::Cancelled {
+                file: file.to_string(),
+                t: f64::NAN,
+            }));
+        }
+        let mut grid = all.clone();
+        grid[fixed.len()] = Override {
+            field: first.field.clone(),
+            values: values.to_vec(),
+        };
+        points.extend(rust_sweep(source, file, &grid, &|| ())?);
+    }
+    Ok(points)
+}
+
+/// Runs `scene` (with its `set`s) with the analytic model at every point
+/// of the grid `{field: values}` (the last field varies fastest), on all
+/// cores, as `benchdragon sweep --set field=a,b,c ...` does. Returns a dict
+/// of arrays, one entry per grid point: `values` (a dict: field → (N,)),
+/// `collision_time` (s, NaN where no contact), `colliding_boards` (N, 2,
+/// from 1; 0 where no contact), `min_separation` (m), `peak_speed` (m/s),
+/// `peak_handle`, `peak_time` (s). A value the scene cannot take raises
+/// `SceneError` naming its field. Ctrl-C stops it within a few points per
+/// core.
+#[pyfunction]
+pub fn sweep<'py>(py: Python<'py>, scene: &PyScene, grid: &Bound<'py, PyDict>) -> PyResult<Bound<'py, PyDict>> {
+    let grid: Vec<(String, Vec<f64>)> = grid
+        .iter()
+        .map(|(field, values)| Ok((field.extract()?, values.extract()?)))
+        .collect::<PyResult<_>>()?;
+    if grid.is_empty() {
+        return Err(pyo3::exceptions::PyValueError::new_err(
+            "sweep: the grid is empty; give {field: [values, ...]}",
+        ));
+    }
+    for (field, values) in &grid {
+        check_values(scene, py, field, values)?;
+    }
+    let fixed: Vec<Override> = scene
+        .sets
+        .iter()
+        .map(|(field, v)| Override {
+            field: field.clone(),
+            values: vec![*v],
+        })
+        .collect();
+    let swept: Vec<Override> = grid
+        .iter()
+        .map(|(field, values)| Override {
+            field: field.clone(),
+            values: values.clone(),
+        })
+        .collect();
+    let (source, file) = (&scene.source, &scene.file);
+    let points = run_interruptible(py, |cancel| chunked_sweep(source, file, &fixed, &swept, cancel))?
+        .map_err(|e| sweep_error(py, e, file, source))?;
+    let column = |f: &dyn Fn(&SweepPoint) -> f64| PyArray1::from_vec(py, points.iter().map(f).collect());
+    let values = PyDict::new(py);
+    for (k, (field, _)) in grid.iter().enumerate() {
+        let at = fixed.len() + k;
+        values.set_item(field, column(&|p| p.values.get(at).map_or(f64::NAN, |v| v.1)))?;
+    }
+    let boards: Vec<i64> = points
+        .iter()
+        .flat_map(|p| {
+            let (a, b) = p.colliding_boards.unwrap_or((0, 0));
+            [a as i64, b as i64]
+        })
+        .collect();
+    let out = PyDict::new(py);
+    out.set_item("values", values)?;
+    out.set_item("collision_time", column(&|p| p.collision_time.unwrap_or(f64::NAN)))?;
+    out.set_item(
+        "colliding_boards",
+        PyArray1::from_vec(py, boards).reshape([points.len(), 2])?,
+    )?;
+    out.set_item("min_separation", column(&|p| p.min_separation))?;
+    out.set_item("peak_speed", column(&|p| p.peak_speed))?;
+    out.set_item(
+        "peak_handle",
+        PyArray1::from_vec(py, points.iter().map(|p| p.peak_handle as i64).collect()),
+    )?;
+    out.set_item("peak_time", column(&|p| p.peak_time))?;
+    Ok(out)
+}

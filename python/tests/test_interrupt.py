@@ -1,0 +1,79 @@
+"""Ctrl-C (SIGINT) stops an engine run: the run releases the GIL, the
+caller's thread runs Python's signal handlers, and the engine stops at its
+next step."""
+
+import signal
+import subprocess
+import sys
+import time
+
+from conftest import ROOT
+
+SCRIPT = """
+import sys, time, benchdragon
+scene = benchdragon.load(sys.argv[1])
+print("running", flush=True)
+start = time.monotonic()
+try:
+    scene.run(model="engine")
+except KeyboardInterrupt:
+    print(f"interrupted after {time.monotonic() - start:.3f} s", flush=True)
+    raise
+print("finished", flush=True)
+"""
+
+
+def test_sigint_stops_an_engine_run_promptly():
+    # Question 1 by the engine: 36 000 steps, about 15 s of CPU.
+    child = subprocess.Popen(
+        [sys.executable, "-c", SCRIPT, str(ROOT / "scenes" / "q1_coil_in.ron")],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        assert child.stdout.readline() == "running\n"
+        time.sleep(1.0)
+        assert child.poll() is None, "the engine run ended before it could be interrupted"
+        sent = time.monotonic()
+        child.send_signal(signal.SIGINT)
+        out, err = child.communicate(timeout=30)
+        stopped_after = time.monotonic() - sent
+    finally:
+        if child.poll() is None:
+            child.kill()
+    assert "interrupted after" in out, (out, err)
+    assert "finished" not in out
+    assert "KeyboardInterrupt" in err
+    assert child.returncode != 0
+    # Seen within 20 ms, one engine step (well under a millisecond) later
+    # stopped; the bound leaves room for a loaded machine and Python's exit.
+    assert stopped_after < 5.0, stopped_after
+    print(f"SIGINT to exit: {stopped_after:.3f} s")
+
+
+def test_a_run_on_another_thread_is_not_disturbed():
+    # The GIL is released: another thread runs Python while a run is under way.
+    import threading
+
+    import benchdragon
+
+    scene = benchdragon.load(ROOT / "scenes" / "q1_coil_in.ron")
+    ticks = []
+    done = threading.Event()
+
+    def tick():
+        while not done.is_set():
+            ticks.append(time.monotonic())
+            time.sleep(0.001)
+
+    ticker = threading.Thread(target=tick)
+    ticker.start()
+    try:
+        result = scene.run()
+    finally:
+        done.set()
+        ticker.join()
+    assert result.rust_seconds > 0
+    # With the GIL held through the run the ticker would get at most a tick or two.
+    assert len(ticks) >= 3, (len(ticks), result.rust_seconds)
