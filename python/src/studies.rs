@@ -59,7 +59,7 @@ pub fn compare<'py>(py: Python<'py>, scene: &PyScene) -> PyResult<Bound<'py, PyD
     let worst_position = site(c.worst_position, |r| r.position_error);
     let worst_speed = site(c.worst_speed, |r| r.speed_error.abs());
     let n = c.per_time.len();
-    let handles = if n == 0 { 0 } else { c.rows.len() / n };
+    let handles = c.rows.len().checked_div(n).unwrap_or(0);
     let t: Vec<f64> = c.per_time.iter().map(|p| p.0).collect();
     let position: Vec<f64> = c.rows.iter().map(|r| r.position_error).collect();
     let speed: Vec<f64> = c.rows.iter().map(|r| r.speed_error).collect();
