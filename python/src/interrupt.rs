@@ -21,7 +21,7 @@ pub const POLL: Duration = Duration::from_millis(20);
 
 /// Runs `work` on a worker thread with the GIL released; see the module doc.
 /// A panic in `work` (a bug) becomes a `RuntimeError`, never a
-/// `PanicException`.
+/// `PanicException` (as in [`no_panic`]).
 pub fn run_interruptible<T: Send>(py: Python<'_>, work: impl FnOnce(&CancelToken) -> T + Send) -> PyResult<T> {
     let token = CancelToken::new();
     py.detach(|| {
@@ -45,14 +45,23 @@ pub fn run_interruptible<T: Send>(py: Python<'_>, work: impl FnOnce(&CancelToken
                     return Err(interrupt);
                 }
             }
-            worker.join().map_err(|panic| {
-                let what = panic
-                    .downcast_ref::<&str>()
-                    .map(|s| s.to_string())
-                    .or_else(|| panic.downcast_ref::<String>().cloned())
-                    .unwrap_or_else(|| "no message".into());
-                PyRuntimeError::new_err(format!("benchdragon: internal error (a bug; please report it): {what}"))
-            })
+            worker.join().map_err(panic_error)
         })
     })
+}
+
+/// Runs `f` on this thread, a panic in it (a bug) becoming a
+/// `RuntimeError` rather than pyo3's `PanicException`.
+pub fn no_panic<T>(f: impl FnOnce() -> PyResult<T>) -> PyResult<T> {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).unwrap_or_else(|panic| Err(panic_error(panic)))
+}
+
+/// The `RuntimeError` of a caught panic.
+fn panic_error(panic: Box<dyn std::any::Any + Send>) -> PyErr {
+    let what = panic
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| panic.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "no message".into());
+    PyRuntimeError::new_err(format!("benchdragon: internal error (a bug; please report it): {what}"))
 }

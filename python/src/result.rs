@@ -207,14 +207,16 @@ impl PyRunResult {
                 .map_err(|e| output_error(&format!("{}: outputs.xlsx", self.scene.file), e))?;
         }
         let scene = &self.scene;
-        let written = py.detach(|| -> Result<PathBuf, PyErr> {
-            let files = scene_files(report, Some(scene.path.as_ref()), options).map_err(|e| match e {
-                FilesError::Output(e) => output_error(&format!("writing the output of {}", scene.file), e),
-                other => PyRuntimeError::new_err(format!("writing the output of {}: {other}", scene.file)),
-            })?;
-            let mut dirs = write_reports(&out_dir, &[(report.scene.clone(), files)])
-                .map_err(|e| output_error("writing the output", e))?;
-            Ok(dirs.remove(0))
+        let written = py.detach(|| {
+            crate::interrupt::no_panic(|| {
+                let files = scene_files(report, Some(scene.path.as_ref()), options).map_err(|e| match e {
+                    FilesError::Output(e) => output_error(&format!("writing the output of {}", scene.file), e),
+                    other => PyRuntimeError::new_err(format!("writing the output of {}: {other}", scene.file)),
+                })?;
+                let mut dirs = write_reports(&out_dir, &[(report.scene.clone(), files)])
+                    .map_err(|e| output_error("writing the output", e))?;
+                Ok(dirs.remove(0))
+            })
         })?;
         Ok(written)
     }

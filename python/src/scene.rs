@@ -5,7 +5,7 @@
 //! with the same `SceneError`.
 
 use crate::error::scene_error;
-use crate::interrupt::run_interruptible;
+use crate::interrupt::{no_panic, run_interruptible};
 use crate::json::to_python;
 use crate::result::PyRunResult;
 use benchdragon::run::{run_analytic, run_engine_with_progress};
@@ -41,11 +41,11 @@ pub struct PyScene {
 impl PyScene {
     /// Parses and checks `source`, naming `file` in errors.
     fn parse(py: Python<'_>, source: String, file: String) -> PyResult<Self> {
-        let checked = parse_config(&source, &file).and_then(|config| {
-            let scene = check_scene(config.clone(), &source, &file)?;
+        let (config, scene) = no_panic(|| {
+            let config = parse_config(&source, &file).map_err(|e| scene_error(py, e))?;
+            let scene = check_scene(config.clone(), &source, &file).map_err(|e| scene_error(py, e))?;
             Ok((config, scene))
-        });
-        let (config, scene) = checked.map_err(|e| scene_error(py, e))?;
+        })?;
         Ok(Self {
             file,
             source,
@@ -255,7 +255,7 @@ impl PyScene {
             (report, start.elapsed().as_secs_f64())
         })?;
         let report = report.map_err(|e| scene_error(py, e))?;
-        PyRunResult::new(py, report, Arc::clone(&self.scene), seconds)
+        no_panic(|| PyRunResult::new(py, report, Arc::clone(&self.scene), seconds))
     }
 
     fn __repr__(&self) -> String {
