@@ -2,7 +2,7 @@
 //! Nothing is written unless every scene ran.
 
 use crate::analytic::{AnalyticModel, HeadMotion};
-use crate::compare::{compare_states, comparison_csv, locate};
+use crate::compare::{common_states, compare_states, comparison_csv, locate};
 use crate::numeric::{readable, readable_numbers};
 use crate::output::{
     animation_html, check_name, check_out_folder, dragon_picture, error_plot, file_target, human_summary,
@@ -287,18 +287,7 @@ pub fn run() -> anyhow::Result<()> {
             let analytic = run_analytic(&scene)?;
             let (engine, figures) = engine_with_bar(&scene, false)?;
             // Compare at the instants both runs hold.
-            let common: Vec<_> = analytic
-                .states
-                .iter()
-                .filter_map(|a| {
-                    engine
-                        .states
-                        .iter()
-                        .find(|e| (e.t - a.t).abs() < 1e-9)
-                        .map(|e| (a.clone(), e.clone()))
-                })
-                .collect();
-            let (a, e): (Vec<_>, Vec<_>) = common.into_iter().unzip();
+            let (a, e) = common_states(&analytic.states, &engine.states);
             let c = compare_states(&a, &e);
             let path = scene.path.as_ref();
             let worst_position = c.worst_position.and_then(|r| locate(path, &a, &r, r.position_error));

@@ -85,6 +85,20 @@ pub fn locate(path: &dyn Path, analytic: &[ChainState], row: &ComparisonRow, err
     })
 }
 
+/// The states of `analytic` and `engine` at the instants both hold (times
+/// within 1e-9 s), in `analytic`'s order: what [`compare_states`] compares.
+pub fn common_states(analytic: &[ChainState], engine: &[ChainState]) -> (Vec<ChainState>, Vec<ChainState>) {
+    analytic
+        .iter()
+        .filter_map(|a| {
+            engine
+                .iter()
+                .find(|e| (e.t - a.t).abs() < 1e-9)
+                .map(|e| (a.clone(), e.clone()))
+        })
+        .unzip()
+}
+
 /// Compares `engine` against `analytic`, instant by instant (the shorter
 /// list and the common handles bound what is compared).
 pub fn compare_states(analytic: &[ChainState], engine: &[ChainState]) -> Comparison {

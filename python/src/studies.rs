@@ -5,7 +5,7 @@ use crate::error::{scene_error, sweep_error};
 use crate::interrupt::run_interruptible;
 use crate::result::PyRunResult;
 use crate::scene::{check_values, PyScene};
-use benchdragon::compare::{compare_states, locate};
+use benchdragon::compare::{common_states, compare_states, locate};
 use benchdragon::run::{run_analytic, run_engine_with_progress};
 use benchdragon::scene::{Override, SceneError as RustSceneError};
 use benchdragon::sweep::{grid_size, sweep as rust_sweep, SweepError, SweepPoint};
@@ -36,18 +36,7 @@ pub fn compare<'py>(py: Python<'py>, scene: &PyScene) -> PyResult<Bound<'py, PyD
         (runs, start.elapsed().as_secs_f64())
     })?;
     let (analytic, analytic_seconds, engine, figures) = runs.map_err(|e| scene_error(py, e))?;
-    // The instants both runs hold.
-    let (a, e): (Vec<_>, Vec<_>) = analytic
-        .states
-        .iter()
-        .filter_map(|a| {
-            engine
-                .states
-                .iter()
-                .find(|e| (e.t - a.t).abs() < 1e-9)
-                .map(|e| (a.clone(), e.clone()))
-        })
-        .unzip();
+    let (a, e) = common_states(&analytic.states, &engine.states);
     let c = compare_states(&a, &e);
     let path = checked.path.as_ref();
     let site = |row: Option<benchdragon::compare::ComparisonRow>,
