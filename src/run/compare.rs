@@ -3,7 +3,7 @@
 
 use super::{run_analytic, run_engine_with_progress, EngineFigures};
 use crate::cancel::CancelToken;
-use crate::compare::{compare_states, locate, Comparison};
+use crate::compare::{common_states, compare_states, locate, Comparison};
 use crate::output::{CompareSummary, CompareSweeps, Report, StudyFigures};
 use crate::scene::{Scene, SceneError};
 
@@ -32,17 +32,7 @@ pub fn compare_scene(
 ) -> Result<SceneComparison, SceneError> {
     let analytic = run_analytic(scene)?;
     let (engine, figures) = run_engine_with_progress(scene, progress, cancel)?;
-    let (a, e): (Vec<_>, Vec<_>) = analytic
-        .states
-        .iter()
-        .filter_map(|a| {
-            engine
-                .states
-                .iter()
-                .find(|e| (e.t - a.t).abs() < 1e-9)
-                .map(|e| (a.clone(), e.clone()))
-        })
-        .unzip();
+    let (a, e) = common_states(&analytic.states, &engine.states);
     let c = compare_states(&a, &e);
     let path = scene.path.as_ref();
     let pitch_check = match &engine.figures {
