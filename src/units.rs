@@ -11,3 +11,11 @@ pub type MeterPerSecond = f64;
 pub type Radian = f64;
 /// Curvature in 1/m.
 pub type PerMeter = f64;
+/// Mass in kilograms.
+pub type Kilogram = f64;
+/// Areal density in kg/m².
+pub type KilogramPerSquareMeter = f64;
+/// Force in newtons.
+pub type Newton = f64;
+/// Acceleration in m/s².
+pub type MeterPerSecondSquared = f64;

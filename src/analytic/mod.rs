@@ -7,12 +7,14 @@ mod certify;
 mod collision;
 mod continuity;
 mod frame;
+mod loads;
 mod model;
 mod separation;
 mod shift;
 
 pub use self::collision::{first_contact, Contact, ContactOptions};
 pub use self::continuity::{check_continuity, ContinuityOptions, Discontinuity};
+pub use self::loads::{carrier_loads, load_series, loads_at, newton_euler};
 pub use self::separation::{first_overlap, min_separation, PairGap};
 // Head motion is shared with the engine model; re-exported here for convenience.
 pub use self::model::{AnalyticModel, ModelError};

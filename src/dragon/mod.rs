@@ -4,4 +4,4 @@ mod board;
 mod spec;
 
 pub use self::board::{sat_gap, BoardPose};
-pub use self::spec::{BoardSpec, DragonSpec};
+pub use self::spec::{BoardSpec, DragonSpec, DEFAULT_AREAL_DENSITY};

@@ -3,8 +3,16 @@
 //! Board `k` (0-based here, "board k+1" to users) carries handle `k` in its
 //! front hole and handle `k+1` in its rear hole, so `n` boards have `n+1`
 //! handles. Handle spacing L_k = length − 2·hole_offset.
+//!
+//! Mass model (for the loads of [`crate::analytic::carrier_loads`] and the
+//! engine's bodies): each board is a uniform rectangle length × width of
+//! areal density ρ_A (kg/m², [`BoardSpec::areal_density`], default
+//! [`DEFAULT_AREAL_DENSITY`] = 15, about 3 cm of pine with its fittings),
+//! so m = ρ_A·length·width and I = m·(length² + width²)/12 about its
+//! centre, which is the midpoint of its two holes. The pins are massless.
+//! Before this field the engine used a fixed 18 kg/m² for every board.
 
-use crate::units::Meter;
+use crate::units::{Kilogram, KilogramPerSquareMeter, Meter};
 use serde::{Deserialize, Serialize};
 
 /// One board: a rectangle with a hole near each end, on its centre line.
@@ -17,12 +25,32 @@ pub struct BoardSpec {
     pub width: Meter,
     /// Distance from each end of the board to the centre of its hole (m).
     pub hole_offset: Meter,
+    /// Mass per unit area of the board (kg/m²) (default: `15.0`).
+    #[serde(default = "default_areal_density")]
+    pub areal_density: KilogramPerSquareMeter,
+}
+
+/// Areal density of a board (kg/m²) when a scene gives none: about 3 cm of
+/// pine (500 kg/m³) with its fittings.
+pub const DEFAULT_AREAL_DENSITY: KilogramPerSquareMeter = 15.0;
+
+fn default_areal_density() -> KilogramPerSquareMeter {
+    DEFAULT_AREAL_DENSITY
 }
 
 impl BoardSpec {
     /// Distance between the board's two handles (m).
     pub fn spacing(&self) -> Meter {
         self.length - 2.0 * self.hole_offset
+    }
+    /// Mass (kg): areal density × length × width.
+    pub fn mass(&self) -> Kilogram {
+        self.areal_density * self.length * self.width
+    }
+    /// Moment of inertia (kg·m²) about the board's centre, a uniform
+    /// rectangle: m·(length² + width²)/12.
+    pub fn inertia(&self) -> f64 {
+        self.mass() * (self.length * self.length + self.width * self.width) / 12.0
     }
 }
 
@@ -59,12 +87,22 @@ impl DragonSpec {
             length,
             width,
             hole_offset,
+            areal_density: DEFAULT_AREAL_DENSITY,
         };
         let mut boards = Vec::with_capacity(body_count + 2);
         boards.push(board(head_length));
         boards.extend(std::iter::repeat_n(board(body_length), body_count));
         boards.push(board(tail_length));
         Self::new(boards)
+    }
+
+    /// The same dragon with every board of areal density `density` (kg/m²).
+    #[must_use]
+    pub fn with_areal_density(mut self, density: KilogramPerSquareMeter) -> Self {
+        for b in &mut self.boards {
+            b.areal_density = density;
+        }
+        self
     }
 
     /// The boards, front to back.

@@ -14,10 +14,6 @@ use crate::dragon::DragonSpec;
 use nalgebra::{Point2, Vector2};
 use rapier2d_f64::prelude::*;
 
-/// Areal density of a board (kg/m²): 600 kg/m³ wood, 3 cm thick. Only the
-/// conditioning of the solver depends on it: the chain is fully constrained.
-const BOARD_AREAL_DENSITY: f64 = 18.0;
-
 /// The rapier state of the dragon and the handles of every part.
 pub(crate) struct ChainWorld {
     /// All rapier sets and pipelines.
@@ -73,8 +69,10 @@ impl ChainWorld {
             // A rigid board: the centre moves with the mean of its handles,
             // and ω = d × (v_front − v_rear) / |d|².
             let omega = d.perp(&(v_front - v_rear)) / d.norm_squared();
-            let mass = BOARD_AREAL_DENSITY * spec.length * spec.width;
-            let inertia = mass * (spec.length * spec.length + spec.width * spec.width) / 12.0;
+            // The dragon's mass model (`BoardSpec::mass`, `inertia`); until
+            // the loads were read from the joints the engine used a fixed
+            // 18 kg/m², which only the solver's conditioning felt.
+            let (mass, inertia) = (spec.mass(), spec.inertia());
             let body = RigidBodyBuilder::dynamic()
                 // Mass set on the body, not from the collider, so that turning
                 // collision detection on and off leaves the dynamics unchanged.

@@ -93,6 +93,10 @@ pub enum DragonConfig {
         /// Distance from each board end to its hole centre (m) (default: `0.275`).
         #[serde(default = "default_hole_offset")]
         hole_offset: f64,
+        /// Mass per unit area of every board (kg/m²) (default: `15.0`); the
+        /// loads scale with it, the motion does not depend on it.
+        #[serde(default = "default_areal_density")]
+        areal_density: f64,
     },
     /// An explicit list of boards, front to back.
     Boards(Vec<BoardSpec>),
@@ -113,6 +117,9 @@ fn default_width() -> f64 {
 fn default_hole_offset() -> f64 {
     0.275
 }
+fn default_areal_density() -> f64 {
+    crate::dragon::DEFAULT_AREAL_DENSITY
+}
 
 impl Default for DragonConfig {
     fn default() -> Self {
@@ -123,6 +130,7 @@ impl Default for DragonConfig {
             body_count: default_body_count(),
             width: default_width(),
             hole_offset: default_hole_offset(),
+            areal_density: default_areal_density(),
         }
     }
 }

@@ -5,6 +5,14 @@ use crate::dragon::{BoardSpec, DragonSpec};
 use crate::scene::checked::SceneError;
 use crate::scene::config::DragonConfig;
 
+/// Smallest areal density (kg/m²) a scene may give a board: a sheet of
+/// paper is about 0.08 kg/m²; below 1e-6 the engine's inverse masses
+/// would grow past anything its solver can weigh against the pins.
+pub const MIN_AREAL_DENSITY: f64 = 1e-6;
+/// Largest areal density (kg/m²): 1e6 is a slab of osmium 44 m thick, far
+/// beyond any board, and keeps forces (mass × a few m/s²) far from overflow.
+pub const MAX_AREAL_DENSITY: f64 = 1e6;
+
 impl Checker<'_> {
     pub(super) fn dragon(&self, d: &DragonConfig) -> Result<DragonSpec, SceneError> {
         let boards: Vec<BoardSpec> = match d {
@@ -15,6 +23,7 @@ impl Checker<'_> {
                 body_count,
                 width,
                 hole_offset,
+                areal_density,
             } => {
                 if *body_count > MAX_BOARDS - 2 {
                     return Err(self.err(
@@ -40,14 +49,11 @@ impl Checker<'_> {
                         ),
                     )?;
                 }
-                return Ok(DragonSpec::standard(
-                    *head_length,
-                    *body_length,
-                    *tail_length,
-                    *body_count,
-                    w,
-                    h,
-                ));
+                let rho = self.areal_density("dragon.areal_density", *areal_density, "the areal density")?;
+                return Ok(
+                    DragonSpec::standard(*head_length, *body_length, *tail_length, *body_count, w, h)
+                        .with_areal_density(rho),
+                );
             }
             DragonConfig::Boards(list) => list.clone(),
         };
@@ -78,7 +84,22 @@ impl Checker<'_> {
                 b.spacing() > 0.0,
                 &format!("{ctx}length must exceed twice its hole offset, so that the handle spacing is > 0"),
             )?;
+            self.areal_density(&f("areal_density"), b.areal_density, &format!("{ctx}areal density"))?;
         }
         Ok(DragonSpec::new(boards))
+    }
+
+    /// An areal density (kg/m²): finite and within
+    /// [`MIN_AREAL_DENSITY`]..=[`MAX_AREAL_DENSITY`].
+    fn areal_density(&self, field: &str, value: f64, what: &str) -> Result<f64, SceneError> {
+        self.num(
+            field,
+            value,
+            (MIN_AREAL_DENSITY..=MAX_AREAL_DENSITY).contains(&value),
+            &format!(
+                "{what} must lie in {MIN_AREAL_DENSITY:e}..={MAX_AREAL_DENSITY:e} kg/m² (below, the engine's \
+                 inverse masses overflow its solver; above is beyond any material)"
+            ),
+        )
     }
 }
