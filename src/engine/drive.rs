@@ -41,6 +41,12 @@ pub(crate) struct Driver {
 }
 
 impl Driver {
+    /// The pin-slot joint of handle i at index i − 1 (empty when the path
+    /// correction is off): the rail forces are read from their impulses.
+    pub fn path_joints(&self) -> &[ImpulseJointHandle] {
+        &self.joints
+    }
+
     /// Creates the path joints (when `correction`) anchored at the initial
     /// handle positions of `state`.
     pub fn new(cw: &mut ChainWorld, state: &ChainState, correction: bool) -> Self {

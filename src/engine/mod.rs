@@ -12,6 +12,7 @@ mod convert;
 mod drive;
 mod error;
 mod health;
+mod loads;
 mod min_pitch_check;
 mod model;
 mod projection;

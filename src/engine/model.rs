@@ -27,7 +27,7 @@ pub struct EngineModel<'a> {
     head: HeadMotion,
     settings: EngineSettings,
     pub(super) cw: ChainWorld,
-    driver: Driver,
+    pub(super) driver: Driver,
     /// Nearest path parameter and path sample of each handle now.
     now: OnPath,
     /// Current time (s).
@@ -38,6 +38,8 @@ pub struct EngineModel<'a> {
     worst: HealthFigures,
     /// Sweeps per substep of the next step (`adaptive.rs`).
     sweeps: SweepControl,
+    /// The boards' momentum (kg·m/s) before the last step (`loads.rs`).
+    pub(super) momentum_before: nalgebra::Vector2<f64>,
 }
 
 impl std::fmt::Debug for EngineModel<'_> {
@@ -106,6 +108,7 @@ impl<'a> EngineModel<'a> {
             steps: 0,
             worst: HealthFigures::default(),
             sweeps: SweepControl::new(&settings),
+            momentum_before: nalgebra::Vector2::zeros(),
         })
     }
 
@@ -150,6 +153,7 @@ impl<'a> EngineModel<'a> {
             .prepare(&mut self.cw, self.path, &self.now, q_head, self.t, dt)?;
         self.cw.world.integration_parameters.dt = dt;
         self.cw.world.integration_parameters.num_internal_pgs_iterations = self.sweeps.level();
+        self.momentum_before = self.cw.momentum();
         self.cw.world.step_with_events(&(), events);
         self.t = t_end;
         self.steps += 1;

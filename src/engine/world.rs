@@ -161,6 +161,14 @@ impl ChainWorld {
         point_from_rapier(body.position().transform_point(Vector::new(self.half_spacing[k], 0.0)))
     }
 
+    /// Total linear momentum of the boards (kg·m/s).
+    pub fn momentum(&self) -> Vector2<f64> {
+        self.boards.iter().fold(Vector2::zeros(), |p, &b| {
+            let body = &self.world.bodies[b];
+            p + vec_from_rapier(body.linvel()) * body.mass()
+        })
+    }
+
     /// World position (m) of the kinematic head body.
     pub fn head_position(&self) -> Point2<f64> {
         point_from_rapier(self.world.bodies[self.head].translation())
