@@ -23,6 +23,7 @@ pub mod analytic;
 pub mod chain;
 pub mod cli;
 pub mod compare;
+pub mod compare_loads;
 pub mod dragon;
 pub mod engine;
 pub mod motion;

@@ -14,6 +14,7 @@ use crate::scene::{engine_steps, Scene, SceneError, Study};
 use crate::studies::{max_head_speed, min_pitch, shortening_study, StudyError};
 use serde_json::json;
 
+mod loads;
 mod pictures;
 
 /// The scene's head motion over its time span (both models use it).
@@ -168,6 +169,9 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
         check_chain(scene, st)?;
     }
     check_continuous(scene, &model, &report.states)?;
+    if scene.outputs.loads {
+        loads::analytic_loads(&model, &mut report);
+    }
     Ok(report)
 }
 
@@ -509,6 +513,9 @@ pub fn run_engine_with_progress(scene: &Scene, progress: &dyn Fn(f64)) -> Result
                 });
             }
         }
+    }
+    if scene.outputs.loads && !report.states.is_empty() {
+        loads::engine_loads(scene, &mut report)?;
     }
     report
         .figures

@@ -62,3 +62,31 @@ fn the_engine_refuses_loads_with_more_than_one_substep() {
         other => panic!("expected a refusal, got {other:?}"),
     }
 }
+
+#[test]
+fn the_load_comparison_finds_the_largest_differences_and_skips_unmatched_instants() {
+    use benchdragon::chain::{CarrierLoads, CurvatureSide};
+    use benchdragon::compare_loads::compare_loads;
+    use nalgebra::Vector2;
+    let rec = |t: f64, side, f: [[f64; 2]; 3]| CarrierLoads {
+        t,
+        side,
+        force: f.iter().map(|v| Vector2::new(v[0], v[1])).collect(),
+    };
+    let analytic = [
+        rec(0.0, CurvatureSide::At, [[1.0, 0.0], [0.0, 2.0], [0.0, 1.0]]),
+        rec(1.0, CurvatureSide::Before, [[1.0, 0.0], [0.0, 2.0], [0.0, 1.0]]),
+        rec(1.0, CurvatureSide::After, [[5.0, 0.0], [0.0, 2.0], [0.0, 1.0]]),
+    ];
+    let engine = [
+        rec(1.0, CurvatureSide::At, [[4.5, 0.0], [0.0, 2.0], [0.0, 1.25]]),
+        rec(2.0, CurvatureSide::At, [[9.0, 9.0], [9.0, 9.0], [9.0, 9.0]]),
+    ];
+    let c = compare_loads(&analytic, &engine);
+    assert_eq!(c.per_time.len(), 1, "t = 2 has no analytic record");
+    // The nearer side (after) counts: drive 0.5 N, rail 0.25 N at handle 2.
+    assert_eq!(c.max_drive, (0.5, 1.0));
+    assert_eq!(c.max_rail, (0.25, 2, 1.0));
+    assert_eq!((c.peak_drive, c.peak_rail), (5.0, 2.0));
+    assert!(c.csv().starts_with("t,drive_error,rail_error,rail_handle\n1,0.5"));
+}

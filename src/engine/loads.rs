@@ -109,7 +109,7 @@ impl EngineModel<'_> {
         for &t in sample_times {
             let whole = t - half > self.time() || (half == 0.0 && t > self.time());
             let mut sum: Option<CarrierLoads> = None;
-            let mut add = |model: &Self, sum: &mut Option<CarrierLoads>| {
+            let add = |model: &Self, sum: &mut Option<CarrierLoads>| {
                 if let Some(l) = model.carrier_loads() {
                     match sum {
                         Some(s) => s.force.iter_mut().zip(&l.force).for_each(|(a, b)| *a += b),

@@ -60,6 +60,9 @@ pub fn scene_files(
         },
     );
     let mut files = data?;
+    if report.outputs.loads {
+        files.push(("loads.csv".to_string(), super::loads_csv(report)));
+    }
     if let Some(pictures) = pictures {
         files.extend(pictures?);
     }

@@ -8,6 +8,7 @@ mod csv;
 mod dir;
 mod file;
 mod files;
+mod loads;
 mod plot;
 mod summary;
 mod table;
@@ -24,11 +25,12 @@ pub use self::dir::{
 };
 pub use self::file::{file_target, write_file_atomic};
 pub use self::files::{scene_files, FileOptions, FilesError};
+pub use self::loads::{loads_csv, loads_summary, loads_text, side_name};
 pub use self::plot::{
-    clearance_plot, dragon_picture, error_plot, picture_handles, report_pictures, shortening_plot, speed_heatmap,
-    speed_ratio_plot, study_pictures, sweep_plot, trajectory_plot, DragonPicture, ImageFormat, Mark, PlotError,
-    SCurveMarks, ShorteningPoint, SpeedRatios, StudyDragon, StudyPlot, SweepSeries, DEFAULT_PICTURE_SIZE,
-    HIGHLIGHT_FILL, LEVELS,
+    clearance_plot, dragon_picture, error_plot, force_heatmap, force_picture, picture_handles, report_pictures,
+    shortening_plot, speed_heatmap, speed_ratio_plot, study_pictures, sweep_plot, trajectory_plot, DragonPicture,
+    ImageFormat, Mark, PlotError, SCurveMarks, ShorteningPoint, SpeedRatios, StudyDragon, StudyPlot, SweepSeries,
+    DEFAULT_PICTURE_SIZE, HIGHLIGHT_FILL, LEVELS,
 };
 pub use self::summary::{human_summary, summary_json};
 pub use self::table::{ContactReport, Report, ReportRow};

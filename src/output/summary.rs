@@ -30,6 +30,9 @@ pub fn summary_json(report: &Report) -> Value {
     for (k, v) in &report.figures {
         m.insert(k.clone(), v.clone());
     }
+    if let Some(loads) = super::loads_summary(report) {
+        m.insert("loads".into(), loads);
+    }
     Value::Object(m)
 }
 
@@ -61,6 +64,9 @@ pub fn human_summary(report: &Report) -> String {
         } else {
             let _ = writeln!(s, "  {k} = {text}");
         }
+    }
+    if let Some(text) = super::loads_text(report) {
+        s.push_str(&text);
     }
     if !report.rows.is_empty() {
         let _ = writeln!(

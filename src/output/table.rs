@@ -1,6 +1,6 @@
 //! `Report`: what a scene run produced, shared by every writer.
 
-use crate::chain::ChainState;
+use crate::chain::{CarrierLoads, ChainState};
 use crate::dragon::DragonSpec;
 use crate::scene::{OutputConfig, Scene};
 use crate::units::{Meter, MeterPerSecond, Second};
@@ -61,6 +61,9 @@ pub struct Report {
     pub study_plot: Option<super::StudyPlot>,
     /// What to write.
     pub outputs: OutputConfig,
+    /// The carriers' forces at every sample (both sides at a curvature
+    /// jump), when `outputs.loads` asked for them.
+    pub loads: Vec<CarrierLoads>,
 }
 
 impl Report {
@@ -79,6 +82,7 @@ impl Report {
             extra_files: Vec::new(),
             study_plot: None,
             outputs: scene.outputs.clone(),
+            loads: Vec::new(),
         }
     }
 }

@@ -419,6 +419,11 @@ pub struct OutputConfig {
     /// (default: `false`).
     #[serde(default)]
     pub animation: bool,
+    /// Compute the force every carrier applies to the dragon and write
+    /// `loads.csv`, its peaks in the summary and, with `pictures`, a force
+    /// heat map (default: `false`). The engine needs `engine.substeps: 1`.
+    #[serde(default)]
+    pub loads: bool,
 }
 
 fn default_true() -> bool {
@@ -438,6 +443,7 @@ impl Default for OutputConfig {
             xlsx_decimals: default_xlsx_decimals(),
             pictures: None,
             animation: false,
+            loads: false,
         }
     }
 }

@@ -70,6 +70,14 @@ pub enum Mark {
         /// Text beside it.
         label: String,
     },
+    /// Arrows (m), each from its start to its tip, one label in the legend
+    /// for them all (e.g. the carriers' forces, `forces.rs`).
+    Arrows {
+        /// (start, tip) of each arrow (m).
+        arrows: Vec<((f64, f64), (f64, f64))>,
+        /// Legend text.
+        label: String,
+    },
 }
 
 /// Colours of the marks' circles, in turn.
@@ -285,6 +293,34 @@ impl Figure for DragonPicture<'_> {
                     .map_err(draw_err)?;
                 }
                 Mark::Point { .. } => {}
+                Mark::Arrows { arrows, label } => {
+                    let colour = MARK_COLOURS[circles % MARK_COLOURS.len()];
+                    circles += 1;
+                    let mut labelled = false;
+                    for &(a, b) in arrows.iter().filter(|(a, b)| inside(*a, window) && inside(*b, window)) {
+                        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+                        // Head: two strokes a quarter of the shaft long, ±25° off it.
+                        let (c, s) = (25f64.to_radians().cos(), 25f64.to_radians().sin());
+                        let barb = |sign: f64| {
+                            (
+                                b.0 - 0.25 * (c * dx - sign * s * dy),
+                                b.1 - 0.25 * (sign * s * dx + c * dy),
+                            )
+                        };
+                        let drawn = chart
+                            .draw_series([
+                                PathElement::new(vec![a, b], colour.stroke_width(2)),
+                                PathElement::new(vec![barb(1.0), b, barb(-1.0)], colour.stroke_width(2)),
+                            ])
+                            .map_err(draw_err)?;
+                        if !labelled {
+                            labelled = true;
+                            drawn.label(label.as_str()).legend(move |(x, y)| {
+                                PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
+                            });
+                        }
+                    }
+                }
             }
         }
         if circles > 0 {

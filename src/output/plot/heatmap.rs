@@ -1,5 +1,6 @@
-//! The speed of every handle against time as a heat map (time across,
-//! handle index up, colour = speed) with a colour bar.
+//! A field of every handle against time as a heat map (time across,
+//! handle index up, colour = value) with a colour bar: the speeds, and the
+//! carriers' forces (on a logarithmic scale, since they span decades).
 //!
 //! Colours are quantised to [`LEVELS`] steps of the viridis map, and the
 //! cells of one handle that fall in the same step at consecutive samples are
@@ -48,10 +49,17 @@ fn level_colour(k: usize) -> RGBColor {
     viridis((k as f64 + 0.5) / LEVELS as f64)
 }
 
-struct SpeedMap<'a> {
-    report: &'a Report,
+struct SpeedMap {
+    /// Sample times (s), increasing.
+    times: Vec<f64>,
+    /// The value of every handle at every sample.
+    values: Vec<Vec<f64>>,
     lo: f64,
     hi: f64,
+    /// What the picture shows, with its unit; the samples' spacing is added.
+    what: &'static str,
+    /// Colour bar labels are 10^value (a logarithmic map).
+    log: bool,
 }
 
 /// Speed (m/s) of every handle at every sample of `report` as a heat map
@@ -78,7 +86,60 @@ pub fn speed_heatmap(report: &Report, format: ImageFormat, size: (u32, u32)) -> 
     if hi - lo < 1e-9 {
         (lo, hi) = (lo - 0.5e-3, hi + 0.5e-3);
     }
-    render(&SpeedMap { report, lo, hi }, format, size)
+    let map = SpeedMap {
+        times: report.states.iter().map(|st| st.t).collect(),
+        values: report.states.iter().map(|st| st.speed.clone()).collect(),
+        lo,
+        hi,
+        what: "Handle speeds (m/s)",
+        log: false,
+    };
+    render(&map, format, size)
+}
+
+/// The force (N) every carrier applies to the dragon at every record of
+/// `report.loads`, |F| on a logarithmic colour scale (forces below a
+/// millionth of the largest are drawn at that floor). At an instant with
+/// two records (a curvature jump) the one after the jump is drawn.
+pub fn force_heatmap(report: &Report, format: ImageFormat, size: (u32, u32)) -> Result<Vec<u8>, PlotError> {
+    let mut records: Vec<&crate::chain::CarrierLoads> = Vec::with_capacity(report.loads.len());
+    for l in &report.loads {
+        match records.last_mut() {
+            Some(last) if last.t == l.t => *last = l,
+            _ => records.push(l),
+        }
+    }
+    if records.is_empty() {
+        return Err(PlotError::Empty("a report without loads"));
+    }
+    let peak = records
+        .iter()
+        .flat_map(|l| l.force.iter().map(|f| f.norm()))
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max);
+    if peak <= 0.0 {
+        return Err(PlotError::Empty("no force above zero"));
+    }
+    let floor = peak * 1e-6;
+    let values: Vec<Vec<f64>> = records
+        .iter()
+        .map(|l| l.force.iter().map(|f| f.norm().max(floor).log10()).collect())
+        .collect();
+    let (lo, hi) = values
+        .iter()
+        .flatten()
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
+    let (lo, hi) = if hi - lo < 1e-9 { (lo - 0.5, hi + 0.5) } else { (lo, hi) };
+    let map = SpeedMap {
+        times: records.iter().map(|l| l.t).collect(),
+        values,
+        lo,
+        hi,
+        what: "Carrier force |F| (N, log scale)",
+        log: true,
+    };
+    render(&map, format, size)
 }
 
 /// Cell edges in time: halfway between samples, half a spacing beyond the
@@ -95,21 +156,22 @@ fn time_edges(times: &[f64]) -> Vec<f64> {
     e
 }
 
-impl Figure for SpeedMap<'_> {
+impl Figure for SpeedMap {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError> {
-        let states = &self.report.states;
-        let handles = self.report.dragon.handle_count();
-        let times: Vec<f64> = states.iter().map(|st| st.t).collect();
-        let edges = time_edges(&times);
+        let values = &self.values;
+        let handles = values.iter().map(Vec::len).min().unwrap_or(0);
+        let times = &self.times;
+        let edges = time_edges(times);
         // Each cell is one sample's speed: a peak narrower than the samples'
         // spacing is not drawn, and the picture says so.
         let title = if times.len() > 1 {
             format!(
-                "Handle speeds (m/s) at the table's samples, every {} s: narrower peaks are not shown",
+                "{} at the table's samples, every {} s: narrower peaks are not shown",
+                self.what,
                 short_number((times[times.len() - 1] - times[0]) / (times.len() - 1) as f64)
             )
         } else {
-            "Handle speeds (m/s) at one sample".to_string()
+            format!("{} at one sample", self.what)
         };
         let area = root.titled(&title, ("sans-serif", 20)).map_err(draw_err)?;
         let (w, _) = area.dim_in_pixel();
@@ -133,10 +195,10 @@ impl Figure for SpeedMap<'_> {
         let mut cells = Vec::new();
         for h in 0..handles {
             let mut j = 0;
-            while j < states.len() {
-                let k = level(states[j].speed[h], self.lo, self.hi);
+            while j < values.len() {
+                let k = level(values[j][h], self.lo, self.hi);
                 let mut end = j + 1;
-                while end < states.len() && level(states[end].speed[h], self.lo, self.hi) == k {
+                while end < values.len() && level(values[end][h], self.lo, self.hi) == k {
                     end += 1;
                 }
                 let y = h as f64;
@@ -160,7 +222,13 @@ impl Figure for SpeedMap<'_> {
             .configure_mesh()
             .disable_mesh()
             .disable_x_axis()
-            .y_label_formatter(&|v| format!("{v:.4}"))
+            .y_label_formatter(&|v| {
+                if self.log {
+                    short_number(10f64.powf(*v))
+                } else {
+                    format!("{v:.4}")
+                }
+            })
             .label_style(("sans-serif", 13))
             .draw()
             .map_err(draw_err)?;

@@ -9,6 +9,7 @@
 mod clearance;
 mod dragon;
 mod figure;
+mod forces;
 mod heatmap;
 mod lines;
 mod ratio;
@@ -23,7 +24,8 @@ pub use self::dragon::{dragon_picture, DragonPicture, Mark, HIGHLIGHT_FILL};
 #[cfg(test)]
 pub(crate) use self::figure::test_support;
 pub use self::figure::{ImageFormat, PlotError, DEFAULT_PICTURE_SIZE};
-pub use self::heatmap::{speed_heatmap, LEVELS};
+pub use self::forces::force_picture;
+pub use self::heatmap::{force_heatmap, speed_heatmap, LEVELS};
 pub use self::lines::{error_plot, trajectory_plot};
 pub use self::ratio::{speed_ratio_plot, SpeedRatios};
 pub use self::report::{picture_handles, report_pictures};

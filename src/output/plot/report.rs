@@ -40,7 +40,9 @@ pub fn picture_handles(report: &Report) -> Vec<usize> {
 ///   (contact studies that found one), else `dragon_end.<ext>` at the last
 ///   sample;
 /// - `trajectories.<ext>`: the handles of [`picture_handles`];
-/// - `speeds.<ext>`: every handle's speed against time.
+/// - `speeds.<ext>`: every handle's speed against time;
+/// - with loads, `forces.<ext>` (every carrier's force against time) and
+///   `forces_peak.<ext>` (the dragon at the largest force, with arrows).
 ///
 /// then the study's own pictures ([`study_pictures`]) for studies that have
 /// them. `path` is drawn behind the dragon when given.
@@ -110,6 +112,16 @@ fn sample_pictures(
         trajectory_plot(report, &handles, format, DEFAULT_PICTURE_SIZE)?,
     ));
     files.push((format!("speeds.{ext}"), speed_heatmap(report, format, HEATMAP_SIZE)?));
+    if !report.loads.is_empty() {
+        files.push((
+            format!("forces.{ext}"),
+            super::force_heatmap(report, format, HEATMAP_SIZE)?,
+        ));
+        files.push((
+            format!("forces_peak.{ext}"),
+            super::force_picture(report, path, format, DEFAULT_PICTURE_SIZE)?,
+        ));
+    }
     Ok(files)
 }
 

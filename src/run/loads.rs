@@ -1,0 +1,42 @@
+//! The carriers' forces of a run (`outputs: (loads: true)`): the analytic
+//! model's by inverse dynamics at every sample, the engine's from a second
+//! engine run that reads rapier's impulses.
+
+use super::{engine_error, head_motion};
+use crate::analytic::{load_series, AnalyticModel};
+use crate::engine::EngineModel;
+use crate::output::Report;
+use crate::scene::{Scene, SceneError};
+
+/// Fills `report.loads` from the analytic model at every state of the report.
+pub(super) fn analytic_loads(model: &AnalyticModel<'_>, report: &mut Report) {
+    let mut states: Vec<_> = report.states.clone();
+    if let Some(c) = &report.contact {
+        if states.last().is_none_or(|s| s.t != c.state.t) {
+            states.push(c.state.clone());
+        }
+    }
+    report.loads = load_series(model, &states);
+}
+
+/// Fills `report.loads` from a fresh engine run over the report's sample
+/// times, which must use one substep (named at `engine.substeps` otherwise).
+pub(super) fn engine_loads(scene: &Scene, report: &mut Report) -> Result<(), SceneError> {
+    if scene.engine.substeps != 1 {
+        return Err(scene.error(
+            "engine.substeps",
+            format!(
+                "is {}; the carriers' forces (`outputs: (loads: true)`) need 1: rapier keeps only the last \
+                 substep's joint impulses, which with more substeps are not the force the step applied",
+                scene.engine.substeps
+            ),
+        ));
+    }
+    let times: Vec<f64> = report.states.iter().map(|s| s.t).collect();
+    let t0 = times.first().copied().unwrap_or(scene.times[0]);
+    let mut engine = EngineModel::new(scene.path.as_ref(), &scene.dragon, head_motion(scene), scene.engine, t0)
+        .map_err(|e| engine_error(scene, e))?;
+    let (_, loads) = engine.run_with_loads(&times, 0.0).map_err(|e| engine_error(scene, e))?;
+    report.loads = loads;
+    Ok(())
+}
