@@ -294,3 +294,55 @@ fn a_circle_pulls_each_handle_to_the_centre_with_half_of_each_neighbouring_board
     eprintln!("circle: largest relative difference from the closed form {worst:.2e}");
     assert!(worst < 1e-10, "{worst:e}");
 }
+
+#[test]
+fn a_bad_areal_density_is_refused_naming_the_file_line_and_field() {
+    for bad in ["-1.0", "0.0", "1e300", "NaN"] {
+        let text = format!(
+            "Scene(\n    dragon: Standard(\n        body_count: 3,\n        areal_density: {bad},\n    ),\n    path: \
+             Spiral(pitch: 0.55),\n    head: (speed: 1.0, start: Turn(16.0)),\n    time: (start: 0.0, end: 2.0, step: \
+             1.0),\n    study: Trajectory(report_times: [0.0]),\n)\n"
+        );
+        let err = benchdragon::scene::parse_scene(&text, "bad.ron")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("bad.ron:4") && err.contains("dragon.areal_density"),
+            "{bad}: {err}"
+        );
+    }
+}
+
+#[test]
+fn the_loads_scene_writes_every_force_and_the_peaks() {
+    let scene = load_scene(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/q1_loads.ron"
+    )))
+    .unwrap();
+    assert!(scene.dragon.boards().iter().all(|b| b.areal_density == 15.0));
+    let report = benchdragon::run::run_analytic(&scene).unwrap();
+    assert_eq!(report.loads.len(), 301);
+    let options = benchdragon::output::FileOptions {
+        labels: benchdragon::scene::Labels::En,
+        pictures: None,
+        animation: false,
+    };
+    let files = benchdragon::output::scene_files(&report, None, options).unwrap();
+    let csv = &files.iter().find(|(n, _)| n == "loads.csv").expect("loads.csv").1;
+    let text = std::str::from_utf8(csv).unwrap();
+    assert!(text.starts_with("t,handle,fx,fy,side\n0,0,"));
+    assert_eq!(text.lines().count(), 1 + 301 * 224);
+    let summary = benchdragon::output::summary_json(&report);
+    let drive = &summary["loads"]["peak_drive_force"];
+    let rail = &summary["loads"]["peak_rail_force"];
+    // The peaks come at the end, where the spiral is tightest (t = 300 s),
+    // on the head and at handle 1, between the two heaviest boards.
+    assert_eq!(
+        (drive["time"].as_f64(), rail["time"].as_f64()),
+        (Some(300.0), Some(300.0))
+    );
+    assert_eq!(rail["handle"].as_u64(), Some(1));
+    let peak = report.loads.iter().map(|l| l.drive().norm()).fold(0.0, f64::max);
+    assert_eq!(drive["value"].as_f64(), Some(peak));
+}
