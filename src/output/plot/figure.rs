@@ -308,6 +308,7 @@ pub(crate) mod test_support {
             extra_files: Vec::new(),
             study_plot: None,
             outputs: OutputConfig::default(),
+            loads: Vec::new(),
         }
     }
 

@@ -31,7 +31,7 @@ fn peak_record(report: &Report) -> Option<(&CarrierLoads, &crate::chain::ChainSt
 }
 
 /// The dragon at the peak instant with the forces as arrows (the longest
-/// [`ARROW_SPAN`] of the dragon's extent; the legend gives the scale), as
+/// 12 % of the dragon's extent; the legend gives the scale), as
 /// SVG or PNG bytes of `size` (px).
 pub fn force_picture(
     report: &Report,
