@@ -106,7 +106,7 @@ pub(super) fn compare(scene: &Path, out: &Path, json: bool, quiet: bool) -> anyh
     let files = comparison_files(&c.summary, &c.comparison).context("writing the comparison")?;
     let dir = write_report(out, &name, &files).context("writing the output")?;
     if !quiet {
-        eprintln!("{}; written to {}", human_comparison(&c.summary), dir.display());
+        eprintln!("{}\n  written to {}", human_comparison(&c.summary), dir.display());
     }
     if json {
         println!("{}", serde_json::json!(c.summary));

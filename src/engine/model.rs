@@ -28,7 +28,7 @@ pub struct EngineModel<'a> {
     head: HeadMotion,
     settings: EngineSettings,
     pub(super) cw: ChainWorld,
-    driver: Driver,
+    pub(super) driver: Driver,
     /// Nearest path parameter and path sample of each handle now.
     now: OnPath,
     /// Current time (s).
@@ -41,6 +41,8 @@ pub struct EngineModel<'a> {
     sweeps: SweepControl,
     /// Checked before every step.
     cancel: CancelToken,
+    /// The boards' momentum (kg·m/s) before the last step (`loads.rs`).
+    pub(super) momentum_before: nalgebra::Vector2<f64>,
 }
 
 impl std::fmt::Debug for EngineModel<'_> {
@@ -110,6 +112,7 @@ impl<'a> EngineModel<'a> {
             worst: HealthFigures::default(),
             sweeps: SweepControl::new(&settings),
             cancel: CancelToken::default(),
+            momentum_before: nalgebra::Vector2::zeros(),
         })
     }
 
@@ -164,6 +167,7 @@ impl<'a> EngineModel<'a> {
             .prepare(&mut self.cw, self.path, &self.now, q_head, self.t, dt)?;
         self.cw.world.integration_parameters.dt = dt;
         self.cw.world.integration_parameters.num_internal_pgs_iterations = self.sweeps.level();
+        self.momentum_before = self.cw.momentum();
         self.cw.world.step_with_events(&(), events);
         self.t = t_end;
         self.steps += 1;

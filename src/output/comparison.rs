@@ -3,7 +3,7 @@
 
 use super::figures::EngineMinPitchFigures;
 use super::{error_plot, FilesError, ImageFormat, OutputError};
-use crate::compare::{comparison_csv, Comparison, ErrorSite};
+use crate::compare::{comparison_csv, Comparison, ErrorSite, LoadComparison};
 use crate::units::{Meter, MeterPerSecond, Second};
 use serde::{Serialize, Serializer};
 
@@ -99,6 +99,9 @@ pub struct CompareSummary {
     /// Question 2, engine pair (0-based; written from 1).
     #[serde(serialize_with = "maybe_boards_from_one")]
     pub engine_colliding_boards: Option<(usize, usize)>,
+    /// The carriers' forces compared, when the scene asks for loads.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub loads: Option<LoadComparison>,
 }
 
 /// The files of a comparison: `comparison.csv`, `error.svg` (when the models
@@ -115,6 +118,9 @@ pub fn comparison_files(summary: &CompareSummary, c: &Comparison) -> Result<Vec<
             "error.svg".to_string(),
             error_plot(&pos, &speed, ImageFormat::Svg, (1000, 600))?,
         ));
+    }
+    if let Some(loads) = &summary.loads {
+        files.push(("loads_compare.csv".to_string(), loads.csv().into_bytes()));
     }
     files.push(("summary.json".to_string(), super::summary::json_file(summary)));
     Ok(files)
@@ -136,9 +142,10 @@ pub fn human_comparison(s: &CompareSummary) -> String {
             }
         )
     });
+    let loads = s.loads.as_ref().map_or(String::new(), |l| format!("\n{}", l.summary()));
     format!(
         "{}: engine vs analytic over {} samples: max position error {:.3e} m{at} (rms {:.3e} m), \
-         max speed error {:.3e} m/s, max joint error {:.3e} m",
+         max speed error {:.3e} m/s, max joint error {:.3e} m{loads}",
         s.scene, s.samples, s.max_position_error, s.rms_position_error, s.max_speed_error, s.max_joint_error,
     )
 }

@@ -45,6 +45,9 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
         check_chain(scene, st)?;
     }
     check_continuous(scene, &model, &report.states)?;
+    if scene.outputs.loads {
+        super::loads::analytic_loads(&model, &mut report);
+    }
     Ok(report)
 }
 

@@ -3,7 +3,7 @@
 
 use super::{run_analytic, run_engine_with_progress, EngineFigures};
 use crate::cancel::CancelToken;
-use crate::compare::{common_states, compare_states, locate, Comparison};
+use crate::compare::{common_states, compare_loads, compare_states, locate, Comparison};
 use crate::output::{CompareSummary, CompareSweeps, Report, StudyFigures};
 use crate::scene::{Scene, SceneError};
 
@@ -71,6 +71,8 @@ pub fn compare_scene(
         engine_collision_time: engine.contact.as_ref().map(|c| c.time),
         analytic_colliding_boards: analytic.contact.as_ref().map(|c| c.boards),
         engine_colliding_boards: engine.contact.as_ref().map(|c| c.boards),
+        loads: (!analytic.loads.is_empty() && !engine.loads.is_empty())
+            .then(|| compare_loads(&analytic.loads, &engine.loads)),
     };
     Ok(SceneComparison {
         analytic,

@@ -7,6 +7,7 @@ use super::analytic::speed_limit_result;
 use super::checks::{check_continuous, check_start_clear};
 use super::errors::{engine_error, model_error, study_error};
 use super::head_motion;
+use super::loads::{check_engine_loads, engine_loads};
 use super::report::{new_report, rows_at};
 use crate::analytic::{AnalyticModel, HeadMotion, HeadSpec};
 use crate::cancel::CancelToken;
@@ -105,6 +106,7 @@ pub fn run_engine_with_progress(
     cancel: &CancelToken,
 ) -> Result<(Report, EngineFigures), SceneError> {
     check_engine_cost(scene)?;
+    check_engine_loads(scene)?;
     let mut run = EngineRun {
         scene,
         cancel,
@@ -118,6 +120,9 @@ pub fn run_engine_with_progress(
             trajectory(&mut run, report_times, progress, &mut report)?
         }
         Study::FirstContact { .. } => contact(&mut run, progress, &mut report)?,
+    }
+    if scene.outputs.loads && !report.states.is_empty() {
+        engine_loads(scene, cancel, &mut report)?;
     }
     report.engine = Some(run.figures.as_written());
     Ok((report, run.figures))
@@ -268,9 +273,11 @@ fn contact(run: &mut EngineRun<'_>, progress: &dyn Fn(f64), report: &mut Report)
 /// [`MAX_ENGINE_STEPS`]: crate::scene::MAX_ENGINE_STEPS
 /// [`MAX_ENGINE_BOARD_STEPS`]: crate::scene::MAX_ENGINE_BOARD_STEPS
 pub fn check_engine_cost(scene: &Scene) -> Result<(), SceneError> {
+    // The carriers' forces come from a second run over the samples.
+    let runs = if scene.outputs.loads { 2.0 } else { 1.0 };
     engine_steps(
         scene.engine.step_hz,
-        scene.t_end - scene.times[0],
+        runs * (scene.t_end - scene.times[0]),
         scene.times.len(),
         scene.dragon.board_count(),
     )

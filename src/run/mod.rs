@@ -14,6 +14,7 @@ mod checks;
 mod compare;
 mod engine;
 mod errors;
+mod loads;
 mod pictures;
 mod report;
 
