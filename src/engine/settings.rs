@@ -49,9 +49,11 @@ pub struct EngineSettings {
     /// (default: `true`). Off, only the head is driven and the chain drifts.
     pub path_correction: bool,
     /// Whether rapier warm-starts joint impulses from the previous step
-    /// (default: `true`; in rapier 0.36 it changes nothing, because each
-    /// joint's warm impulse is applied right before that joint is solved,
-    /// which undoes it: see `adaptive.rs`).
+    /// (default: `false`). In rapier 0.36 it changes nothing but the cost:
+    /// each joint's warm impulse is applied right before that joint is
+    /// solved, which undoes it (see `adaptive.rs`); on, question 1 gave the
+    /// same errors to every printed digit and took 16 % more CPU
+    /// (`tests/engine_warm_start.rs` checks that it still changes nothing).
     pub warmstart_joints: bool,
     /// Fewest Gauss–Seidel sweeps per substep (rapier's
     /// `num_internal_pgs_iterations`), where every step starts (default: `1`).
@@ -86,7 +88,7 @@ impl EngineSettings {
             step_hz: 120.0,
             substeps: 4,
             path_correction: true,
-            warmstart_joints: true,
+            warmstart_joints: false,
             pgs_iterations: 1,
             max_pgs_iterations: 32,
             residual_target: 1e-6,
