@@ -47,6 +47,50 @@
 //! | a spring (1–20 Hz) along each slot towards the predicted point | 0.26 m, or flies apart |
 //! | the prediction's acceleration term seeded at the start (question 1) | identical to every digit |
 //!
+//! **Carrying the constraint forces across steps outside rapier** (a warm
+//! start done by hand: the feed-forward of the table above, measured again
+//! in more variants, December 2026): each
+//! board given, as an external force for the next step, the total force its
+//! velocity change over the last step showed, `m Δv / Δt` (and the torque
+//! `I Δω / Δt`), so that rapier's rows would only have to add the change.
+//! The chain flies apart in every variant (error after 10 s, or when it blew
+//! up):
+//!
+//! | scene, span | sweeps | carried force | error (m) |
+//! |---|---|---|---|
+//! | serpentine, 10 s | 1 | none | 5.46e-3 |
+//! | serpentine, 10 s | 1 | whole / half / a tenth / a hundredth of the change each step | 176 / 162 / 87 / 0.56 |
+//! | serpentine, 10 s | 1 | a tenth or a fiftieth, plus 1 or 3 × the change of the change | flies apart / 0.23 |
+//! | serpentine, 10 s | 1 | whole, joints softened to 100 Hz ζ 1, 30 Hz ζ 5, 100 Hz ζ 10 | 275 / 260 / 240 |
+//! | serpentine, 10 s | 32 | whole / a tenth | 12 / 34 |
+//! | question 1, 10 s | 1 | none / whole | 8.2e-7 / 27 |
+//! | question 1, 10 s | 1 | whole, with 0 / 8 / 32 stabilisation sweeps | 23 / 30 / 32 |
+//! | question 1, 2 s | 200 | none / whole | 2.8e-5 / 6.0 |
+//!
+//! Why: a carried force is a warm start only if the solver corrects what it
+//! carries wrongly, and the chain's slowest mode (the tension along it) is
+//! corrected by a factor of only about 1 − O(1/N²) per sweep at N = 223
+//! links, so an error of the carried force in that mode passes through almost
+//! whole, stretches the chain, and rapier's position correction hands it
+//! back as a force of the other sign, which is carried in turn: an integral
+//! loop around an undamped spring (x″ = (F − kx)/m, F′ = −gkx has the
+//! characteristic s³ + (k/m)s + gk/m, with no s² term, unstable for every
+//! gain g). The signal is also mostly noise: on question 1 with 200 sweeps
+//! and nothing carried, board 100's total force swings by 0.5 N from step to
+//! step around its 1.2 N centripetal force, the position corrections' share.
+//!
+//! **Graded board masses with the error control** (serpentine 0–30 s,
+//! question 4 −3–16 s, defaults otherwise; position / speed error):
+//!
+//! | each board lighter than the one ahead by | serpentine (m, m/s) | question 4 (m, m/s) |
+//! |---|---|---|
+//! | 0 (uniform, the default) | 2.51e-4 / 4.4e-3 | 2.71e-3 / 0.137 |
+//! | 1 % | 1.02e-4 / 6.2e-4 | 5.07e-3 / 0.042 |
+//! | 2 % | 7.4e-5 / 1.13e-3 | 1.10e-3 / 0.187 |
+//!
+//! It helps the serpentine and moves question 4 either way, so it is not a
+//! preset for every scene, and the tail boards at 2 % weigh 1 % of the head's.
+//!
 //! The forces fed forward from the chain's own motion close a loop through
 //! rapier's position correction (a closed gap shows as a velocity jump, i.e. as
 //! a large acceleration) and it is unstable; the prediction only places each

@@ -8,7 +8,7 @@
 //! | step (Hz) | substeps | span (s) | max position error (m) | CPU (s) |
 //! |---|---|---|---|---|
 //! | 60  | 4 | 300 | 2.3e-5 | 3.6 |
-//! | 120 | 4 | 300 | 4.3e-6 | 6.1 |
+//! | 120 | 4 | 300 | 4.3e-6 | 6.1 (4.96 with the joint warm start off, the default now) |
 //! | 240 | 4 | 300 | 1.9e-6 | 14.1 |
 //! | 480 | 4 | 300 | 5.7e-7 | 26.3 |
 //! | 120 | 1 / 2 / 8 | 20 | 5.5e-4 / 1.2e-4 / 2.4e-5 | |
@@ -82,7 +82,8 @@ impl Default for EngineSettings {
 impl EngineSettings {
     /// The default: 120 Hz, 4 substeps, 1 to 32 sweeps by the error control;
     /// 4.3e-6 m against the analytic model over the 300 s of question 1
-    /// (one sweep throughout), about 170 µs of CPU per step there.
+    /// (one sweep throughout), about 2.1 M instructions and 150 µs of CPU
+    /// per step there (4.96 s of CPU for the 300 s).
     pub fn accurate() -> Self {
         Self {
             step_hz: 120.0,
