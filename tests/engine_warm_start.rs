@@ -37,7 +37,7 @@ fn difference(scene_name: &str, span: f64) -> (f64, f64) {
     (d, figures.sweeps.total_sweeps as f64 / figures.steps as f64)
 }
 
-/// Measured: 5.7e-15 m (question 1, 5 s) and 3.2e-14 m (serpentine, 12 s),
+/// Measured: 6.4e-15 m (question 1, 5 s) and 5.7e-14 m (serpentine, 12 s),
 /// round-off; a warm start that worked would move the chain by the engine's
 /// error, 1e-6 m or more (m).
 const BOUND: f64 = 1e-12;
