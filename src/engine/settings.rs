@@ -8,7 +8,7 @@
 //! | step (Hz) | substeps | span (s) | max position error (m) | CPU (s) |
 //! |---|---|---|---|---|
 //! | 60  | 4 | 300 | 2.3e-5 | 3.6 |
-//! | 120 | 4 | 300 | 4.3e-6 | 6.1 |
+//! | 120 | 4 | 300 | 4.3e-6 | 6.1 (4.96 with the joint warm start off, the default now) |
 //! | 240 | 4 | 300 | 1.9e-6 | 14.1 |
 //! | 480 | 4 | 300 | 5.7e-7 | 26.3 |
 //! | 120 | 1 / 2 / 8 | 20 | 5.5e-4 / 1.2e-4 / 2.4e-5 | |
@@ -49,9 +49,11 @@ pub struct EngineSettings {
     /// (default: `true`). Off, only the head is driven and the chain drifts.
     pub path_correction: bool,
     /// Whether rapier warm-starts joint impulses from the previous step
-    /// (default: `true`; in rapier 0.36 it changes nothing, because each
-    /// joint's warm impulse is applied right before that joint is solved,
-    /// which undoes it: see `adaptive.rs`).
+    /// (default: `false`). In rapier 0.36 it changes nothing but the cost:
+    /// each joint's warm impulse is applied right before that joint is
+    /// solved, which undoes it (see `adaptive.rs`); on, question 1 gave the
+    /// same errors to every printed digit and took 16 % more CPU
+    /// (`tests/engine_warm_start.rs` checks that it still changes nothing).
     pub warmstart_joints: bool,
     /// Fewest Gauss–Seidel sweeps per substep (rapier's
     /// `num_internal_pgs_iterations`), where every step starts (default: `1`).
@@ -80,13 +82,14 @@ impl Default for EngineSettings {
 impl EngineSettings {
     /// The default: 120 Hz, 4 substeps, 1 to 32 sweeps by the error control;
     /// 4.3e-6 m against the analytic model over the 300 s of question 1
-    /// (one sweep throughout), about 170 µs of CPU per step there.
+    /// (one sweep throughout), about 2.1 M instructions and 150 µs of CPU
+    /// per step there (4.96 s of CPU for the 300 s).
     pub fn accurate() -> Self {
         Self {
             step_hz: 120.0,
             substeps: 4,
             path_correction: true,
-            warmstart_joints: true,
+            warmstart_joints: false,
             pgs_iterations: 1,
             max_pgs_iterations: 32,
             residual_target: 1e-6,
