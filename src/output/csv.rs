@@ -4,14 +4,17 @@
 //! writes them (the determinism hash holds these bytes), but about six times
 //! faster: a double `m·2^e` below 1e6 in size is scaled by 10^12 in 128-bit
 //! integers, exactly, and rounded half to even as the standard library
-//! rounds. `ryu` and `zmij` write the shortest form only, not a fixed
-//! number of decimals, so they cannot give these bytes. Samples are
-//! formatted on all cores in runs of a fixed size and joined in order.
+//! rounds; the rounded number fits 64 bits, whose divisions by constants
+//! are multiplications, and its twelve decimals are written two digits at a
+//! time into bytes (no UTF-8 check). `ryu` and `zmij` write the shortest
+//! form only, not a fixed number of decimals, so they cannot give these
+//! bytes. Samples are formatted on all cores in runs of a fixed size and
+//! joined in order.
 
 use super::Report;
 use crate::chain::ChainState;
 use rayon::prelude::*;
-use std::fmt::Write as _;
+use std::io::Write as _;
 
 /// Decimals of every number in `trajectory.csv`.
 const DECIMALS: u32 = 12;
@@ -22,11 +25,12 @@ const DECIMALS: u32 = 12;
 const SAMPLES_PER_TASK: usize = 16;
 
 /// Appends `x` with [`DECIMALS`] decimals, the bytes of `format!("{x:.12}")`.
-fn push_fixed(out: &mut String, x: f64) {
+fn push_fixed(out: &mut Vec<u8>, x: f64) {
     const SCALE: u128 = 10u128.pow(DECIMALS);
     if !x.is_finite() || x.abs() >= 1e6 {
         // Out of the exact integer path's range (2^20 · 10^12 · 2^53 would
         // not fit in 128 bits): the standard library's own formatting.
+        // Writing into a Vec cannot fail.
         let _ = write!(out, "{x:.12}");
         return;
     }
@@ -60,36 +64,56 @@ fn push_fixed(out: &mut String, x: f64) {
             }
         }
     };
+    // q < 10^6 · 10^12 + 1 < 2^60: the rest is 64-bit arithmetic, whose
+    // divisions by constants compile to multiplications.
+    let q = q as u64;
+    let scale = SCALE as u64;
     if x.is_sign_negative() {
-        out.push('-');
+        out.push(b'-');
     }
-    // Both parts fit 64 bits (q < 1e6 · 1e12 + 1); itoa formats them
-    // without the formatting machinery's per-call cost.
     let mut digits = itoa::Buffer::new();
-    out.push_str(digits.format((q / SCALE) as u64));
-    out.push('.');
-    let fraction = digits.format((q % SCALE) as u64);
-    for _ in fraction.len()..DECIMALS as usize {
-        out.push('0');
+    out.extend_from_slice(digits.format(q / scale).as_bytes());
+    out.push(b'.');
+    let fraction = q % scale;
+    let mut buf = [0u8; DECIMALS as usize];
+    let (high, low) = buf.split_at_mut(DECIMALS as usize / 2);
+    six_digits(high, (fraction / 1_000_000) as u32);
+    six_digits(low, (fraction % 1_000_000) as u32);
+    out.extend_from_slice(&buf);
+}
+
+/// The two-digit pairs 00..99, for writing digits two at a time.
+const PAIRS: &[u8; 200] = b"\
+    0001020304050607080910111213141516171819\
+    2021222324252627282930313233343536373839\
+    4041424344454647484950515253545556575859\
+    6061626364656667686970717273747576777879\
+    8081828384858687888990919293949596979899";
+
+/// Writes `n < 10^6` as exactly six digits, zero-padded, into `out`.
+fn six_digits(out: &mut [u8], n: u32) {
+    debug_assert!(n < 1_000_000 && out.len() == 6);
+    let pairs = [n / 10_000, n / 100 % 100, n % 100];
+    for (slot, p) in out.chunks_exact_mut(2).zip(pairs) {
+        let i = 2 * p as usize;
+        slot.copy_from_slice(&PAIRS[i..i + 2]);
     }
-    out.push_str(fraction);
 }
 
 /// The rows of one sample.
-fn push_sample(out: &mut String, st: &ChainState) {
-    let t = format!("{}", st.t);
+fn push_sample(out: &mut Vec<u8>, st: &ChainState) {
+    let t = format!("{},", st.t);
     let mut digits = itoa::Buffer::new();
     for h in 0..st.len() {
-        out.push_str(&t);
-        out.push(',');
-        out.push_str(digits.format(h));
-        out.push(',');
+        out.extend_from_slice(t.as_bytes());
+        out.extend_from_slice(digits.format(h).as_bytes());
+        out.push(b',');
         push_fixed(out, st.position[h].x);
-        out.push(',');
+        out.push(b',');
         push_fixed(out, st.position[h].y);
-        out.push(',');
+        out.push(b',');
         push_fixed(out, st.speed[h]);
-        out.push('\n');
+        out.push(b'\n');
     }
 }
 
@@ -98,22 +122,22 @@ fn push_sample(out: &mut String, st: &ChainState) {
 ///
 /// No field needs quoting (numbers only), so the rows are written directly.
 pub fn trajectory_csv(report: &Report) -> Vec<u8> {
-    let runs: Vec<String> = report
+    let runs: Vec<Vec<u8>> = report
         .states
         .par_chunks(SAMPLES_PER_TASK)
         .map(|chunk| {
             let rows: usize = chunk.iter().map(ChainState::len).sum();
-            let mut out = String::with_capacity(rows * 56);
+            let mut out = Vec::with_capacity(rows * 56);
             for st in chunk {
                 push_sample(&mut out, st);
             }
             out
         })
         .collect();
-    let mut bytes = Vec::with_capacity(runs.iter().map(String::len).sum::<usize>() + 24);
+    let mut bytes = Vec::with_capacity(runs.iter().map(Vec::len).sum::<usize>() + 24);
     bytes.extend_from_slice(b"t,handle,x,y,speed\n");
     for run in &runs {
-        bytes.extend_from_slice(run.as_bytes());
+        bytes.extend_from_slice(run);
     }
     bytes
 }
@@ -123,9 +147,9 @@ mod tests {
     use super::*;
 
     fn fixed(x: f64) -> String {
-        let mut s = String::new();
+        let mut s = Vec::new();
         push_fixed(&mut s, x);
-        s
+        String::from_utf8(s).expect("ASCII")
     }
 
     /// A small deterministic generator (xorshift), so the test needs no crate.
