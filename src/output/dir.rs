@@ -34,7 +34,7 @@
 //! can kill the process there (`tests/issue_010_files.rs`). It changes no
 //! output.
 
-use super::{contact_workbook, summary_json, trajectory_csv, trajectory_workbook, Report};
+use super::Report;
 use crate::scene::Labels;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -114,30 +114,7 @@ pub(super) fn io(path: &Path) -> impl FnOnce(std::io::Error) -> OutputError + '_
 /// the study's own files and `summary.json`. The table and the workbook,
 /// the two large ones, are made at the same time on two cores.
 pub fn report_files(report: &Report, labels: Labels) -> Result<Vec<(String, Vec<u8>)>, OutputError> {
-    let (csv, workbook) = rayon::join(
-        || report.outputs.trajectory_csv.then(|| trajectory_csv(report)),
-        || {
-            report.outputs.xlsx.as_ref().map(|stem| {
-                let bytes = match &report.contact {
-                    Some(c) => contact_workbook(&report.dragon, &c.state, labels, report.outputs.xlsx_decimals),
-                    None => trajectory_workbook(report, labels),
-                };
-                bytes.map(|b| (format!("{stem}.xlsx"), b))
-            })
-        },
-    );
-    let mut files = Vec::new();
-    if let Some(csv) = csv {
-        files.push(("trajectory.csv".to_string(), csv));
-    }
-    if let Some(workbook) = workbook {
-        files.push(workbook?);
-    }
-    files.extend(report.extra_files.iter().cloned());
-    let mut json = serde_json::to_vec_pretty(&summary_json(report)).expect("JSON values always serialise");
-    json.push(b'\n');
-    files.push(("summary.json".to_string(), json));
-    Ok(files)
+    super::files::data_files(report, labels)
 }
 
 /// Checks that `name` can be an output folder or file name of its own:

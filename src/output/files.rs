@@ -1,14 +1,35 @@
 //! Every file of one scene's run, made at once: the data files of
-//! [`report_files`] (the table and the workbook side by side), the pictures
-//! and the animation page, on all cores. Question 1's outputs took 280 ms
-//! one after the other, 236 ms of them the workbook alone; made side by side
-//! they take about as long as the slowest one.
+//! [`report_files`](super::report_files) (the table, the workbook, the
+//! study's files, the summary), the pictures and the animation page, on
+//! all cores.
+//!
+//! **The order of the jobs.** Each file (and each sheet of a trajectory
+//! workbook) is one job; the jobs start in a fixed order, the longest chain
+//! first, and a free core takes the next one:
+//!
+//! 1. the workbook's sheets: question 1's positions sheet and what follows
+//!    it (the save, which writes both sheets' XML on two threads and then
+//!    deflates them one after the other) are the longest chain of all;
+//!    filling the speeds sheet beside the positions sheet takes it off that
+//!    chain; whichever sheet is filled last saves the workbook;
+//! 2. the pictures, then the animation page: long jobs that run on one core
+//!    each;
+//! 3. the table, last, because it is made in parallel runs and so fills
+//!    whatever cores are left.
+//!
+//! The bytes do not depend on the order or on the number of threads: every
+//! job makes the same bytes wherever it runs, and the list is put together
+//! in a fixed order at the end.
 
+use super::xlsx::{sheets_workbook, trajectory_sheet, TrajectorySheet};
 use super::{
-    report_animation, report_files, report_pictures, AnimateError, ImageFormat, OutputError, PlotError, Report,
+    contact_workbook, report_animation, report_pictures, summary_json, trajectory_csv, AnimateError, ImageFormat,
+    OutputError, PlotError, Report,
 };
 use crate::path::Path;
 use crate::scene::Labels;
+use rust_xlsxwriter::{Worksheet, XlsxError};
+use std::sync::{Mutex, PoisonError};
 
 /// Which files beyond the data files a run writes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -36,35 +57,136 @@ pub enum FilesError {
 }
 
 /// Every file of `report` as (name, bytes), in a fixed order: the data files
-/// of [`report_files`], then the pictures, then `animation.html`. Pictures
-/// are drawn for a report with samples or study pictures, the page only for
-/// one with samples; `path` is drawn behind the dragon when given.
+/// of [`report_files`](super::report_files), then the pictures, then
+/// `animation.html`. Pictures are drawn for a report with samples or study
+/// pictures, the page only for one with samples; `path` is drawn behind the
+/// dragon when given.
 pub fn scene_files(
     report: &Report,
     path: Option<&dyn Path>,
     options: FileOptions,
 ) -> Result<Vec<(String, Vec<u8>)>, FilesError> {
-    let drawable = !report.states.is_empty() || report.study_plot.is_some();
-    let (data, (pictures, animation)) = rayon::join(
-        || report_files(report, options.labels),
-        || {
-            rayon::join(
-                || {
-                    options
-                        .pictures
-                        .filter(|_| drawable)
-                        .map(|f| report_pictures(report, path, f))
-                },
-                || (options.animation && !report.states.is_empty()).then(|| report_animation(report, path)),
-            )
-        },
-    );
-    let mut files = data?;
-    if let Some(pictures) = pictures {
+    let made = make(report, path, options);
+    let mut files = data_list(report, made.csv, made.workbook)?;
+    if let Some(pictures) = made.pictures {
         files.extend(pictures?);
     }
-    if let Some(html) = animation {
+    if let Some(html) = made.animation {
         files.push(("animation.html".to_string(), html?.into_bytes()));
     }
+    Ok(files)
+}
+
+/// The data files of `report` alone (what
+/// [`report_files`](super::report_files) returns): `trajectory.csv`, the
+/// workbook, the study's own files and `summary.json`.
+pub(super) fn data_files(report: &Report, labels: Labels) -> Result<Vec<(String, Vec<u8>)>, OutputError> {
+    let options = FileOptions {
+        labels,
+        pictures: None,
+        animation: false,
+    };
+    let made = make(report, None, options);
+    data_list(report, made.csv, made.workbook)
+}
+
+/// What the jobs made; `None` for a file not asked for.
+struct Made {
+    csv: Option<Vec<u8>>,
+    workbook: Option<Result<Vec<u8>, XlsxError>>,
+    pictures: Option<Result<Vec<(String, Vec<u8>)>, PlotError>>,
+    animation: Option<Result<String, AnimateError>>,
+}
+
+/// A job's result, set once by whichever thread ran it.
+type Slot<T> = Mutex<Option<T>>;
+
+fn put<T>(slot: &Slot<T>, value: T) {
+    *slot.lock().unwrap_or_else(PoisonError::into_inner) = Some(value);
+}
+
+fn take<T>(slot: Slot<T>) -> Option<T> {
+    slot.into_inner().unwrap_or_else(PoisonError::into_inner)
+}
+
+/// Runs the jobs of `report`'s files in the order of the module doc.
+fn make(report: &Report, path: Option<&dyn Path>, options: FileOptions) -> Made {
+    let csv = Slot::default();
+    let workbook = Slot::default();
+    let pictures = Slot::default();
+    let animation = Slot::default();
+    // The trajectory workbook's two filled sheets, until both are there.
+    let sheets: Mutex<[Option<Result<Worksheet, XlsxError>>; 2]> = Mutex::new([None, None]);
+    let drawable = !report.states.is_empty() || report.study_plot.is_some();
+    rayon::scope_fifo(|s| {
+        if report.outputs.xlsx.is_some() {
+            match &report.contact {
+                Some(c) => s.spawn_fifo(|_| {
+                    let bytes =
+                        contact_workbook(&report.dragon, &c.state, options.labels, report.outputs.xlsx_decimals);
+                    put(&workbook, bytes);
+                }),
+                None => {
+                    for (i, which) in [TrajectorySheet::Positions, TrajectorySheet::Speeds]
+                        .into_iter()
+                        .enumerate()
+                    {
+                        let (sheets, workbook) = (&sheets, &workbook);
+                        s.spawn_fifo(move |_| {
+                            let sheet = trajectory_sheet(report, options.labels, which);
+                            let both = {
+                                let mut slots = sheets.lock().unwrap_or_else(PoisonError::into_inner);
+                                slots[i] = Some(sheet);
+                                match &mut *slots {
+                                    [Some(_), Some(_)] => Some([slots[0].take(), slots[1].take()]),
+                                    _ => None,
+                                }
+                            };
+                            // The sheet filled last saves the workbook.
+                            if let Some([Some(positions), Some(speeds)]) = both {
+                                put(workbook, positions.and_then(|p| sheets_workbook(p, speeds?)));
+                            }
+                        });
+                    }
+                }
+            }
+        }
+        if let Some(format) = options.pictures.filter(|_| drawable) {
+            let pictures = &pictures;
+            s.spawn_fifo(move |_| put(pictures, report_pictures(report, path, format)));
+        }
+        if options.animation && !report.states.is_empty() {
+            s.spawn_fifo(|_| put(&animation, report_animation(report, path)));
+        }
+        if report.outputs.trajectory_csv {
+            s.spawn_fifo(|_| put(&csv, trajectory_csv(report)));
+        }
+    });
+    Made {
+        csv: take(csv),
+        workbook: take(workbook),
+        pictures: take(pictures),
+        animation: take(animation),
+    }
+}
+
+/// The data files in their fixed order: `trajectory.csv`, the workbook, the
+/// study's own files, `summary.json`.
+fn data_list(
+    report: &Report,
+    csv: Option<Vec<u8>>,
+    workbook: Option<Result<Vec<u8>, XlsxError>>,
+) -> Result<Vec<(String, Vec<u8>)>, OutputError> {
+    let mut files = Vec::with_capacity(4 + report.extra_files.len());
+    if let Some(csv) = csv {
+        files.push(("trajectory.csv".to_string(), csv));
+    }
+    if let (Some(stem), Some(bytes)) = (&report.outputs.xlsx, workbook) {
+        files.push((format!("{stem}.xlsx"), bytes?));
+    }
+    files.extend(report.extra_files.iter().cloned());
+    let mut json = serde_json::to_vec_pretty(&summary_json(report)).expect("JSON values always serialise");
+    json.push(b'\n');
+    files.push(("summary.json".to_string(), json));
     Ok(files)
 }

@@ -96,13 +96,13 @@ fn number_format() -> Format {
 /// One sheet of a trajectory workbook: a header of times, a label per row
 /// and a number per (row, sample), given by `value(sample, row)`.
 fn sample_sheet(
-    ws: &mut Worksheet,
     name: &str,
     report: &Report,
     labels: &[String],
     decimals: Option<u8>,
     value: impl Fn(&ChainState, usize) -> f64,
-) -> Result<(), XlsxError> {
+) -> Result<Worksheet, XlsxError> {
+    let mut ws = Worksheet::new();
     ws.set_name(name)?;
     let num = number_format();
     for (c, st) in report.states.iter().enumerate() {
@@ -118,45 +118,81 @@ fn sample_sheet(
         }
     }
     ws.set_column_width(0, 22)?;
-    Ok(())
+    Ok(ws)
 }
 
-/// The positions-and-speeds workbook of a trajectory, as xlsx bytes.
-pub fn trajectory_workbook(report: &Report, labels: Labels) -> Result<Vec<u8>, XlsxError> {
-    let mut wb = workbook()?;
+/// One of the two sheets of a trajectory workbook.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum TrajectorySheet {
+    /// `positions` (`位置`): an x and a y row per handle (m).
+    Positions,
+    /// `speeds` (`速度`): a row per handle (m/s).
+    Speeds,
+}
+
+/// The sheet `which` of the trajectory workbook, filled. Storing the cells
+/// is most of a sheet's cost, so the two sheets can be filled on two
+/// threads and then saved by [`sheets_workbook`].
+pub(super) fn trajectory_sheet(
+    report: &Report,
+    labels: Labels,
+    which: TrajectorySheet,
+) -> Result<Worksheet, XlsxError> {
     let dragon = &report.dragon;
     let decimals = report.outputs.xlsx_decimals;
-    let (pos_name, speed_name) = match labels {
-        Labels::En => ("positions", "speeds"),
-        Labels::Zh => ("位置", "速度"),
-    };
     let n = dragon.handle_count();
-    let pos_labels: Vec<String> = (0..n)
-        .flat_map(|h| {
-            [
-                position_label(dragon, labels, h, "x"),
-                position_label(dragon, labels, h, "y"),
-            ]
-        })
-        .collect();
-    sample_sheet(wb.add_worksheet(), pos_name, report, &pos_labels, decimals, |st, r| {
-        let p = st.position[r / 2];
-        if r % 2 == 0 {
-            p.x
-        } else {
-            p.y
+    match which {
+        TrajectorySheet::Positions => {
+            let name = match labels {
+                Labels::En => "positions",
+                Labels::Zh => "位置",
+            };
+            let rows: Vec<String> = (0..n)
+                .flat_map(|h| {
+                    [
+                        position_label(dragon, labels, h, "x"),
+                        position_label(dragon, labels, h, "y"),
+                    ]
+                })
+                .collect();
+            sample_sheet(name, report, &rows, decimals, |st, r| {
+                let p = st.position[r / 2];
+                if r % 2 == 0 {
+                    p.x
+                } else {
+                    p.y
+                }
+            })
         }
-    })?;
-    let speed_labels: Vec<String> = (0..n).map(|h| speed_label(dragon, labels, h)).collect();
-    sample_sheet(
-        wb.add_worksheet(),
-        speed_name,
-        report,
-        &speed_labels,
-        decimals,
-        |st, r| st.speed[r],
-    )?;
+        TrajectorySheet::Speeds => {
+            let name = match labels {
+                Labels::En => "speeds",
+                Labels::Zh => "速度",
+            };
+            let rows: Vec<String> = (0..n).map(|h| speed_label(dragon, labels, h)).collect();
+            sample_sheet(name, report, &rows, decimals, |st, r| st.speed[r])
+        }
+    }
+}
+
+/// The trajectory workbook of its two filled sheets, as xlsx bytes: the
+/// same bytes however the sheets were filled (the workbook numbers its
+/// strings and formats in sheet order when it saves).
+pub(super) fn sheets_workbook(positions: Worksheet, speeds: Worksheet) -> Result<Vec<u8>, XlsxError> {
+    let mut wb = workbook()?;
+    wb.push_worksheet(positions);
+    wb.push_worksheet(speeds);
     wb.save_to_buffer()
+}
+
+/// The positions-and-speeds workbook of a trajectory, as xlsx bytes (its
+/// two sheets filled side by side).
+pub fn trajectory_workbook(report: &Report, labels: Labels) -> Result<Vec<u8>, XlsxError> {
+    let (positions, speeds) = rayon::join(
+        || trajectory_sheet(report, labels, TrajectorySheet::Positions),
+        || trajectory_sheet(report, labels, TrajectorySheet::Speeds),
+    );
+    sheets_workbook(positions?, speeds?)
 }
 
 /// The one-sheet workbook of all handles at one instant (`result2`), its
