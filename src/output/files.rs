@@ -90,11 +90,14 @@ pub(super) fn data_files(report: &Report, labels: Labels) -> Result<Vec<(String,
     data_list(report, made.csv, made.workbook)
 }
 
+/// Files as (name, bytes).
+type Named = Vec<(String, Vec<u8>)>;
+
 /// What the jobs made; `None` for a file not asked for.
 struct Made {
     csv: Option<Vec<u8>>,
     workbook: Option<Result<Vec<u8>, XlsxError>>,
-    pictures: Option<Result<Vec<(String, Vec<u8>)>, PlotError>>,
+    pictures: Option<Result<Named, PlotError>>,
     animation: Option<Result<String, AnimateError>>,
 }
 
