@@ -1,7 +1,6 @@
-//! Every file of one scene's run, made at once: the data files of
-//! [`report_files`](super::report_files) (the table, the workbook, the
-//! study's files, the summary), the pictures and the animation page, on
-//! all cores.
+//! Every file of one scene's run, decided here and made at once: the data
+//! files of [`report_files`] (the table, the workbook, the study's files,
+//! the summary), the pictures and the animation page, on all cores.
 //!
 //! **The order of the jobs.** Each file (and each sheet of a trajectory
 //! workbook) is one job; the jobs start in a fixed order, the longest chain
@@ -24,10 +23,9 @@
 use super::xlsx::{sheets_workbook, trajectory_sheet, TrajectorySheet};
 use super::{
     contact_workbook, report_animation, report_pictures, summary_json, trajectory_csv, AnimateError, ImageFormat,
-    OutputError, PlotError, Report,
+    Labels, OutputConfig, OutputError, PlotError, Report,
 };
 use crate::path::Path;
-use crate::scene::Labels;
 use rust_xlsxwriter::{Worksheet, XlsxError};
 use std::sync::{Mutex, PoisonError};
 
@@ -40,6 +38,24 @@ pub struct FileOptions {
     pub pictures: Option<ImageFormat>,
     /// Whether to write `animation.html`.
     pub animation: bool,
+}
+
+impl FileOptions {
+    /// The scene's `outputs`, with the command line's flags over them:
+    /// `--labels` replaces the scene's labels, `--pictures` its pictures'
+    /// format, and `--animate` adds the page.
+    pub fn with_flags(
+        outputs: &OutputConfig,
+        labels: Option<Labels>,
+        pictures: Option<ImageFormat>,
+        animate: bool,
+    ) -> Self {
+        Self {
+            labels: labels.unwrap_or(outputs.labels),
+            pictures: pictures.or(outputs.pictures),
+            animation: animate || outputs.animation,
+        }
+    }
 }
 
 /// Why a run's files could not be made.
@@ -57,7 +73,7 @@ pub enum FilesError {
 }
 
 /// Every file of `report` as (name, bytes), in a fixed order: the data files
-/// of [`report_files`](super::report_files), then the pictures, then
+/// of [`report_files`], then the pictures, then
 /// `animation.html`. Pictures are drawn for a report with samples or study
 /// pictures, the page only for one with samples; `path` is drawn behind the
 /// dragon when given.
@@ -77,10 +93,10 @@ pub fn scene_files(
     Ok(files)
 }
 
-/// The data files of `report` alone (what
-/// [`report_files`](super::report_files) returns): `trajectory.csv`, the
-/// workbook, the study's own files and `summary.json`.
-pub(super) fn data_files(report: &Report, labels: Labels) -> Result<Vec<(String, Vec<u8>)>, OutputError> {
+/// The files of a report as (name, bytes): `trajectory.csv`, the workbook,
+/// the study's own files and `summary.json`, made as the jobs of the
+/// module doc (the workbook's two sheets and the table side by side).
+pub fn report_files(report: &Report, labels: Labels) -> Result<Vec<(String, Vec<u8>)>, OutputError> {
     let options = FileOptions {
         labels,
         pictures: None,
@@ -188,8 +204,9 @@ fn data_list(
         files.push((format!("{stem}.xlsx"), bytes?));
     }
     files.extend(report.extra_files.iter().cloned());
-    let mut json = serde_json::to_vec_pretty(&summary_json(report)).expect("JSON values always serialise");
-    json.push(b'\n');
-    files.push(("summary.json".to_string(), json));
+    files.push((
+        "summary.json".to_string(),
+        super::summary::json_file(&summary_json(report)),
+    ));
     Ok(files)
 }
