@@ -13,7 +13,7 @@ use crate::output::{
 };
 use crate::run::{check_engine_cost, compare_scene, run_analytic, state_at};
 use crate::scene::{load_scene, read_scene_file, Override, Scene};
-use crate::sweep::{grid_size, sweep as sweep_grid, sweep_csv, sweep_figure};
+use crate::sweep::{grid_size, sweep_to_folder, ShardSpec, SweepDone};
 use anyhow::Context;
 use std::path::{Path, PathBuf};
 
@@ -181,10 +181,21 @@ pub(super) fn animate(scene: &Path, out: &Path, engine: bool) -> anyhow::Result<
     Ok(())
 }
 
-/// `sweep`: one scene over a grid, into `OUT/STEM-sweep/`.
-pub(super) fn sweep(scene: &Path, sets: &[Override], out: &Path, print: bool, quiet: bool) -> anyhow::Result<()> {
+/// `sweep`: one scene over a grid (or one shard of it), into `OUT/STEM-sweep/`.
+pub(super) fn sweep(
+    scene: &Path,
+    sets: &[Override],
+    out: &Path,
+    shard: Option<ShardSpec>,
+    resume: bool,
+    print: bool,
+    quiet: bool,
+) -> anyhow::Result<()> {
     check_out_folder(out).context("--out")?;
     let total = grid_size(sets)?;
+    let shard = shard
+        .map(|s| s.resolve(total, &|v| std::env::var(v).ok()))
+        .transpose()?;
     let stem = scene
         .file_stem()
         .map_or("scene".into(), |s| s.to_string_lossy().into_owned());
@@ -192,25 +203,41 @@ pub(super) fn sweep(scene: &Path, sets: &[Override], out: &Path, print: bool, qu
     check_name(&name).with_context(|| format!("{}: its output folder {name}", scene.display()))?;
     let file = scene.display().to_string();
     let source = read_scene_file(scene)?;
-    let bar = progress(total as u64, "grid points", quiet);
-    let points = sweep_grid(&source, &file, sets, &|| bar.inc(1))?;
+    let bar = progress(shard.map_or(total, |s| s.len(total)) as u64, "grid points", quiet);
+    let done = sweep_to_folder(&source, &file, sets, &out.join(&name), shard, resume, &|n| bar.inc(n))?;
     bar.finish_and_clear();
-    let csv = sweep_csv(&points).context("writing sweep.csv")?;
-    let mut files = vec![("sweep.csv".to_string(), csv.clone())];
-    if points.len() > 1 {
-        files.push((
-            "sweep.svg".to_string(),
-            sweep_figure(&points).context("drawing sweep.svg")?,
-        ));
+    match done {
+        SweepDone::Shard(run) => eprintln!(
+            "{} grid points in {} ({} found written)",
+            run.points,
+            run.path.display(),
+            run.resumed
+        ),
+        SweepDone::Whole { run, csv } => {
+            eprintln!(
+                "{} grid points written to {}",
+                run.points,
+                out.join(&name).join("sweep.csv").display()
+            );
+            if print {
+                print!("{}", String::from_utf8_lossy(&csv));
+            }
+        }
     }
-    let dir = write_report(out, &name, &files).context("writing the output")?;
+    Ok(())
+}
+
+/// `sweep-merge`: the shards of a sweep folder into its `sweep.csv` and `sweep.svg`.
+pub(super) fn sweep_merge(folder: &Path, print: bool) -> anyhow::Result<()> {
+    let merged = crate::sweep::sweep_merge(folder)?;
     eprintln!(
-        "{} grid points written to {}",
-        points.len(),
-        dir.join("sweep.csv").display()
+        "{} shards, {} grid points merged into {}",
+        merged.shards,
+        merged.points,
+        folder.join("sweep.csv").display()
     );
     if print {
-        print!("{}", String::from_utf8_lossy(&csv));
+        print!("{}", String::from_utf8_lossy(&merged.csv));
     }
     Ok(())
 }
