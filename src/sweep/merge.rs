@@ -75,7 +75,37 @@ fn check_shards(dir: &Path) -> Result<(ShardHeader, Vec<PathBuf>), SweepError> {
         .into());
     }
     let mut problems = Vec::new();
-    let mut shards: Vec<(String, Shard, ShardHeader)> = Vec::new();
+    let shards = read_shard_headers(dir, &mut problems)?;
+    if shards.is_empty() && problems.is_empty() {
+        problems.push(format!(
+            "no shard files (shard-K-of-N.csv) in {}; run `benchdragon sweep … --shard K/N` first",
+            dir.display()
+        ));
+    }
+    let Some(reference) = majority(&shards) else {
+        return Err(refuse(dir, problems));
+    };
+    // Foreign shards.
+    let mut mine: Vec<(String, Shard)> = Vec::new();
+    for (name, s, h) in &shards {
+        match reference.differs(h) {
+            Some(why) => problems.push(format!("{name}: a foreign shard, of {why}")),
+            None => mine.push((name.clone(), *s)),
+        }
+    }
+    let files = one_of_each(dir, &mine, reference.shards, &mut problems);
+    if problems.is_empty() {
+        Ok((reference, files))
+    } else {
+        Err(refuse(dir, problems))
+    }
+}
+
+/// Every `shard-*.csv` in `dir` (in name order) whose name and header agree,
+/// with its shard and header; what is wrong with the others goes to
+/// `problems`.
+fn read_shard_headers(dir: &Path, problems: &mut Vec<String>) -> Result<Vec<(String, Shard, ShardHeader)>, SweepError> {
+    let mut shards = Vec::new();
     let mut names: Vec<String> = Vec::new();
     for entry in std::fs::read_dir(dir).map_err(io(dir))? {
         let entry = entry.map_err(io(dir))?;
@@ -117,27 +147,14 @@ fn check_shards(dir: &Path) -> Result<(ShardHeader, Vec<PathBuf>), SweepError> {
             Err(e) => problems.push(e.to_string()),
         }
     }
-    if shards.is_empty() && problems.is_empty() {
-        problems.push(format!(
-            "no shard files (shard-K-of-N.csv) in {}; run `benchdragon sweep … --shard K/N` first",
-            dir.display()
-        ));
-    }
-    let Some(reference) = majority(&shards) else {
-        return Err(refuse(dir, problems));
-    };
-    // Foreign shards.
-    let mut mine: Vec<(String, Shard)> = Vec::new();
-    for (name, s, h) in &shards {
-        match reference.differs(h) {
-            Some(why) => problems.push(format!("{name}: a foreign shard, of {why}")),
-            None => mine.push((name.clone(), *s)),
-        }
-    }
-    // Duplicated and missing shards.
-    let n = reference.shards;
+    Ok(shards)
+}
+
+/// The files of shards 1..=`n` in order, one each; duplicated and missing
+/// shards go to `problems`.
+fn one_of_each(dir: &Path, mine: &[(String, Shard)], n: usize, problems: &mut Vec<String>) -> Vec<PathBuf> {
     let mut by_k: Vec<Vec<&str>> = vec![Vec::new(); n];
-    for (name, s) in &mine {
+    for (name, s) in mine {
         by_k[s.k - 1].push(name);
     }
     let mut missing = Vec::new();
@@ -156,11 +173,7 @@ fn check_shards(dir: &Path) -> Result<(ShardHeader, Vec<PathBuf>), SweepError> {
             missing.join(", ")
         ));
     }
-    if problems.is_empty() {
-        Ok((reference, files))
-    } else {
-        Err(refuse(dir, problems))
-    }
+    files
 }
 
 /// The header most shards share (the first such in name order on a tie).

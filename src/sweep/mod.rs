@@ -19,6 +19,7 @@
 mod merge;
 mod shard;
 pub mod shard_file;
+mod shard_read;
 mod stream;
 
 pub use self::merge::{sweep_merge, Merged};

@@ -28,7 +28,6 @@
 use super::SweepPoint;
 use crate::scene::Override;
 use sha2::{Digest, Sha256};
-use std::io::BufRead as _;
 use std::path::{Path, PathBuf};
 
 /// Version of the shard file format; shards of another version are foreign.
@@ -42,7 +41,7 @@ pub const HEADER_MAGIC: &str = "#benchdragon-sweep-shard ";
 pub const MAX_HEADER_BYTES: usize = 1 << 20;
 
 /// Longest point line read (bytes): a few numbers per `--set` and 7 more.
-const MAX_LINE_BYTES: usize = 1 << 16;
+pub(super) const MAX_LINE_BYTES: usize = 1 << 16;
 
 /// The columns after the swept fields, as in `sweep.csv`.
 pub const FIGURE_COLUMNS: [&str; 7] = [
@@ -174,7 +173,7 @@ impl ShardHeader {
 
 /// The column line (without its newline), through the CSV writer so that
 /// any field name is quoted as CSV needs.
-fn column_line(fields: &[String]) -> String {
+pub(super) fn column_line(fields: &[String]) -> String {
     let mut w = csv::WriterBuilder::new()
         .terminator(csv::Terminator::Any(b'\n'))
         .from_writer(Vec::new());
@@ -212,7 +211,7 @@ pub fn point_line(index: usize, p: &SweepPoint) -> String {
 }
 
 /// Reads a point's line (without its newline) back.
-fn parse_point(line: &str, fields: &[String]) -> Result<(usize, SweepPoint), String> {
+pub(super) fn parse_point(line: &str, fields: &[String]) -> Result<(usize, SweepPoint), String> {
     let cells: Vec<&str> = line.split(',').collect();
     let want = 1 + fields.len() + FIGURE_COLUMNS.len();
     if cells.len() != want {
@@ -315,149 +314,7 @@ pub(super) fn io(path: &Path) -> impl FnOnce(std::io::Error) -> ShardFileError +
     }
 }
 
-/// What reading a shard file found.
-#[derive(Debug)]
-pub struct ShardRead {
-    /// Its header; `None` when the file is empty or was killed while its
-    /// first two lines were written.
-    pub header: Option<ShardHeader>,
-    /// Number of complete points.
-    pub points: usize,
-    /// Bytes up to the end of the last complete line.
-    pub whole_bytes: u64,
-    /// Whether a torn last line was discarded.
-    pub torn: bool,
-}
-
-/// Reads one line (with its newline, if any) of at most `max` bytes.
-fn read_line<R: std::io::BufRead>(r: &mut R, buf: &mut Vec<u8>, max: usize) -> std::io::Result<usize> {
-    buf.clear();
-    let n = std::io::Read::take(r, max as u64 + 1).read_until(b'\n', buf)?;
-    Ok(n)
-}
-
-/// Reads the shard file at `path`, calling `on_point` with each complete
-/// point (its index and figures) in file order. A first line that is not a
-/// shard header is refused as not ours.
-pub fn read_shard(
-    path: &Path,
-    on_point: &mut dyn FnMut(usize, SweepPoint, usize) -> Result<(), String>,
-) -> Result<ShardRead, ShardFileError> {
-    let file = std::fs::File::open(path).map_err(io(path))?;
-    let mut r = std::io::BufReader::new(file);
-    let mut buf = Vec::new();
-    let damaged = |line: usize, why: String| ShardFileError::Damaged {
-        path: path.to_path_buf(),
-        line,
-        why,
-    };
-    let empty = ShardRead {
-        header: None,
-        points: 0,
-        whole_bytes: 0,
-        torn: false,
-    };
-    let n = read_line(&mut r, &mut buf, MAX_HEADER_BYTES).map_err(io(path))?;
-    if n == 0 {
-        return Ok(empty);
-    }
-    let complete = buf.ends_with(b"\n");
-    if !HEADER_MAGIC
-        .as_bytes()
-        .starts_with(&buf[..buf.len().min(HEADER_MAGIC.len())])
-    {
-        return Err(ShardFileError::NotOurs {
-            path: path.to_path_buf(),
-            why: format!(
-                "does not start with `{}`, so it is not a sweep shard this tool wrote",
-                HEADER_MAGIC.trim()
-            ),
-        });
-    }
-    if !complete {
-        if n > MAX_HEADER_BYTES {
-            return Err(damaged(
-                1,
-                format!("the header is longer than {MAX_HEADER_BYTES} bytes"),
-            ));
-        }
-        // Killed while the header was written.
-        return Ok(ShardRead { torn: true, ..empty });
-    }
-    let text = std::str::from_utf8(&buf[HEADER_MAGIC.len().min(buf.len())..buf.len() - 1])
-        .map_err(|_| damaged(1, "the header is not UTF-8".into()))?;
-    let header: ShardHeader =
-        serde_json::from_str(text).map_err(|e| damaged(1, format!("the header does not read: {e}")))?;
-    let mut whole_bytes = n as u64;
-    let n = read_line(&mut r, &mut buf, MAX_HEADER_BYTES).map_err(io(path))?;
-    if n == 0 || !buf.ends_with(b"\n") {
-        return Ok(ShardRead { torn: n > 0, ..empty });
-    }
-    let fields = header.fields();
-    if buf[..n - 1] != *column_line(&fields).as_bytes() {
-        return Err(damaged(2, format!("the column line is not `{}`", column_line(&fields))));
-    }
-    whole_bytes += n as u64;
-    let (mut points, mut line, mut torn) = (0, 2, false);
-    loop {
-        let n = read_line(&mut r, &mut buf, MAX_LINE_BYTES).map_err(io(path))?;
-        if n == 0 {
-            break;
-        }
-        line += 1;
-        if !buf.ends_with(b"\n") {
-            if n > MAX_LINE_BYTES {
-                return Err(damaged(line, format!("longer than {MAX_LINE_BYTES} bytes")));
-            }
-            // The last line, torn when the run was killed: discarded.
-            torn = true;
-            break;
-        }
-        let text = std::str::from_utf8(&buf[..n - 1]).map_err(|_| damaged(line, "not UTF-8".into()))?;
-        let (index, point) = parse_point(text, &fields).map_err(|why| damaged(line, why))?;
-        on_point(index, point, line).map_err(|why| damaged(line, why))?;
-        points += 1;
-        whole_bytes += n as u64;
-    }
-    Ok(ShardRead {
-        header: Some(header),
-        points,
-        whole_bytes,
-        torn,
-    })
-}
-
-/// A shard file's header alone (`None` for an empty file or a torn header).
-pub fn read_header(path: &Path) -> Result<Option<ShardHeader>, ShardFileError> {
-    use std::io::BufRead as _;
-    let file = std::fs::File::open(path).map_err(io(path))?;
-    let mut r = std::io::BufReader::new(file);
-    let mut first = Vec::new();
-    std::io::Read::take(&mut r, MAX_HEADER_BYTES as u64 + 1)
-        .read_until(b'\n', &mut first)
-        .map_err(io(path))?;
-    if first.is_empty() {
-        return Ok(None);
-    }
-    let magic = HEADER_MAGIC.as_bytes();
-    if !first.starts_with(magic) && !magic.starts_with(&first) {
-        return Err(ShardFileError::NotOurs {
-            path: path.to_path_buf(),
-            why: "does not start with a shard header, so it is not a shard this tool wrote".into(),
-        });
-    }
-    if !first.ends_with(b"\n") {
-        return Ok(None);
-    }
-    let text = String::from_utf8_lossy(&first[magic.len()..first.len() - 1]).into_owned();
-    serde_json::from_str(&text)
-        .map(Some)
-        .map_err(|e| ShardFileError::Damaged {
-            path: path.to_path_buf(),
-            line: 1,
-            why: format!("the header does not read: {e}"),
-        })
-}
+pub use super::shard_read::{read_header, read_shard, ShardRead};
 
 #[cfg(test)]
 mod tests {

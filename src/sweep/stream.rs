@@ -22,7 +22,7 @@
 use super::shard_file::{io, point_line, read_header, read_shard, ShardFileError, ShardHeader};
 use super::{grid_size, run_point, Shard, SweepError};
 use crate::output::kind;
-use crate::scene::{parse_config, Override};
+use crate::scene::{parse_config, Override, SceneConfig};
 use rayon::prelude::*;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
@@ -95,46 +95,34 @@ fn open_shard(path: &Path) -> Result<std::fs::File, ShardFileError> {
     Ok(file)
 }
 
-/// Runs shard `shard` of the sweep of the scene text `source` (from `file`)
-/// over `overrides`, streaming its points to `dir/shard-K-of-N.csv` (see
-/// the module doc); with `resume`, only the points not already there.
-/// `progress` is told how many points are done: first those found, then one
-/// at a time.
-pub fn run_shard(
-    source: &str,
-    file: &str,
-    overrides: &[Override],
-    shard: Shard,
-    dir: &Path,
-    resume: bool,
-    progress: &(dyn Fn(u64) + Sync),
-) -> Result<ShardDone, SweepError> {
-    let grid = grid_size(overrides)?;
-    let shard = shard.check(grid)?;
-    let base = parse_config(source, file)?;
-    let header = ShardHeader::new(source, overrides, grid, shard);
-    let made = sweep_folder(dir)?;
-    let path = dir.join(shard.file_name());
-    let existed = path.symlink_metadata().is_ok();
-    let out = open_shard(&path)?;
-    // A shard file of another sweep is refused before its points are read.
-    if resume {
-        if let Some(h) = read_header(&path)? {
-            if let Some(why) = header
-                .differs(&h)
-                .or_else(|| (h.shard != header.shard).then(|| format!("shard {} (not {})", h.shard, header.shard)))
-            {
-                return Err(ShardFileError::NotOurs {
-                    path,
-                    why: format!("was written for another sweep: {why}; run without --resume to start this shard over"),
-                }
-                .into());
+/// A shard file of another sweep is refused before its points are read.
+fn check_resume_header(path: &Path, header: &ShardHeader) -> Result<(), SweepError> {
+    if let Some(h) = read_header(path)? {
+        if let Some(why) = header
+            .differs(&h)
+            .or_else(|| (h.shard != header.shard).then(|| format!("shard {} (not {})", h.shard, header.shard)))
+        {
+            return Err(ShardFileError::NotOurs {
+                path: path.to_path_buf(),
+                why: format!("was written for another sweep: {why}; run without --resume to start this shard over"),
             }
+            .into());
         }
     }
-    // One bit per point of the shard: which are on complete lines.
+    Ok(())
+}
+
+/// What a shard file at `path` already holds: one bit per point of the
+/// shard (on a complete line), the bytes to keep, the points found and
+/// whether its last line was torn. Without `resume` the file starts over.
+fn points_on_file(
+    path: &Path,
+    shard: Shard,
+    grid: usize,
+    resume: bool,
+) -> Result<(Vec<bool>, u64, usize, bool), SweepError> {
     let mut done = vec![false; shard.len(grid)];
-    let found = read_shard(&path, &mut |index, _, _| {
+    let found = read_shard(path, &mut |index, _, _| {
         if resume {
             if !shard.holds(index) || index >= grid {
                 return Err(format!(
@@ -158,6 +146,64 @@ pub fn run_shard(
         Err(ShardFileError::Damaged { .. }) if !resume => (0, 0, false),
         Err(e) => return Err(e.into()),
     };
+    Ok((done, keep, resumed, torn))
+}
+
+/// Runs the grid points `todo` on all cores, each written to `out` as one
+/// line the moment it is done.
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the sweep's scene, overrides and file beside the points to run"
+)]
+fn stream_points(
+    out: &std::fs::File,
+    path: &Path,
+    todo: Vec<usize>,
+    base: &SceneConfig,
+    source: &str,
+    file: &str,
+    overrides: &[Override],
+    progress: &(dyn Fn(u64) + Sync),
+) -> Result<(), SweepError> {
+    let writer = std::sync::Mutex::new(out);
+    todo.into_par_iter().try_for_each(|index| {
+        let point = run_point(base, source, file, overrides, index)?;
+        let line = point_line(index, &point);
+        // One write per line, so a kill tears at most the last.
+        let mut w = writer.lock().unwrap_or_else(|e| e.into_inner());
+        w.write_all(line.as_bytes()).map_err(io(path))?;
+        drop(w);
+        progress(1);
+        Ok::<(), SweepError>(())
+    })
+}
+
+/// Runs shard `shard` of the sweep of the scene text `source` (from `file`)
+/// over `overrides`, streaming its points to `dir/shard-K-of-N.csv` (see
+/// the module doc); with `resume`, only the points not already there.
+/// `progress` is told how many points are done: first those found, then one
+/// at a time.
+pub fn run_shard(
+    source: &str,
+    file: &str,
+    overrides: &[Override],
+    shard: Shard,
+    dir: &Path,
+    resume: bool,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Result<ShardDone, SweepError> {
+    let grid = grid_size(overrides)?;
+    let shard = shard.check(grid)?;
+    let base = parse_config(source, file)?;
+    let header = ShardHeader::new(source, overrides, grid, shard);
+    let made = sweep_folder(dir)?;
+    let path = dir.join(shard.file_name());
+    let existed = path.symlink_metadata().is_ok();
+    let out = open_shard(&path)?;
+    if resume {
+        check_resume_header(&path, &header)?;
+    }
+    let (done, keep, resumed, torn) = points_on_file(&path, shard, grid, resume)?;
     out.set_len(keep).map_err(io(&path))?;
     if keep == 0 {
         (&out).write_all(header.lines().as_bytes()).map_err(io(&path))?;
@@ -170,17 +216,7 @@ pub fn run_shard(
         .map(|(i, _)| i)
         .collect();
     drop(done);
-    let writer = std::sync::Mutex::new(&out);
-    let ran = todo.into_par_iter().try_for_each(|index| {
-        let point = run_point(&base, source, file, overrides, index)?;
-        let line = point_line(index, &point);
-        // One write per line, so a kill tears at most the last.
-        let mut w = writer.lock().unwrap_or_else(|e| e.into_inner());
-        w.write_all(line.as_bytes()).map_err(io(&path))?;
-        drop(w);
-        progress(1);
-        Ok::<(), SweepError>(())
-    });
+    let ran = stream_points(&out, &path, todo, &base, source, file, overrides, progress);
     if let Err(e) = ran {
         // A fresh run that fails (bad input at a grid point, not a kill)
         // leaves nothing: its file and the folders it made go. A resumed

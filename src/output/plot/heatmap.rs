@@ -156,6 +156,64 @@ fn time_edges(times: &[f64]) -> Vec<f64> {
     e
 }
 
+impl SpeedMap {
+    /// The cells, one rectangle per run of equal colour along each handle's row.
+    fn cells(&self, edges: &[f64], handles: usize) -> Vec<Rectangle<(f64, f64)>> {
+        let values = &self.values;
+        let mut cells = Vec::new();
+        for h in 0..handles {
+            let mut j = 0;
+            while j < values.len() {
+                let k = level(values[j][h], self.lo, self.hi);
+                let mut end = j + 1;
+                while end < values.len() && level(values[end][h], self.lo, self.hi) == k {
+                    end += 1;
+                }
+                let y = h as f64;
+                cells.push(Rectangle::new(
+                    [(edges[j], y - 0.5), (edges[end], y + 0.5)],
+                    level_colour(k).filled(),
+                ));
+                j = end;
+            }
+        }
+        cells
+    }
+
+    /// The colour scale beside the map.
+    fn draw_scale<DB: DrawingBackend>(&self, bar: &DrawingArea<DB, Shift>) -> Result<(), PlotError> {
+        let mut scale = ChartBuilder::on(bar)
+            .margin_top(15)
+            .margin_bottom(15 + 45)
+            .margin_left(10)
+            .right_y_label_area_size(70)
+            .build_cartesian_2d(0.0..1.0, self.lo..self.hi)
+            .map_err(draw_err)?;
+        scale
+            .configure_mesh()
+            .disable_mesh()
+            .disable_x_axis()
+            .y_label_formatter(&|v| {
+                if self.log {
+                    short_number(10f64.powf(*v))
+                } else {
+                    format!("{v:.4}")
+                }
+            })
+            .label_style(("sans-serif", 13))
+            .draw()
+            .map_err(draw_err)?;
+        let step = (self.hi - self.lo) / LEVELS as f64;
+        scale
+            .draw_series((0..LEVELS).map(|k| {
+                let v = self.lo + k as f64 * step;
+                Rectangle::new([(0.0, v), (1.0, v + step)], level_colour(k).filled())
+            }))
+            .map_err(draw_err)?;
+        Ok(())
+    }
+}
+
 impl Figure for SpeedMap {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError> {
         let values = &self.values;
@@ -192,53 +250,10 @@ impl Figure for SpeedMap {
             .label_style(("sans-serif", 14))
             .draw()
             .map_err(draw_err)?;
-        let mut cells = Vec::new();
-        for h in 0..handles {
-            let mut j = 0;
-            while j < values.len() {
-                let k = level(values[j][h], self.lo, self.hi);
-                let mut end = j + 1;
-                while end < values.len() && level(values[end][h], self.lo, self.hi) == k {
-                    end += 1;
-                }
-                let y = h as f64;
-                cells.push(Rectangle::new(
-                    [(edges[j], y - 0.5), (edges[end], y + 0.5)],
-                    level_colour(k).filled(),
-                ));
-                j = end;
-            }
-        }
+        let cells = self.cells(&edges, handles);
         chart.draw_series(cells).map_err(draw_err)?;
 
-        let mut scale = ChartBuilder::on(&bar)
-            .margin_top(15)
-            .margin_bottom(15 + 45)
-            .margin_left(10)
-            .right_y_label_area_size(70)
-            .build_cartesian_2d(0.0..1.0, self.lo..self.hi)
-            .map_err(draw_err)?;
-        scale
-            .configure_mesh()
-            .disable_mesh()
-            .disable_x_axis()
-            .y_label_formatter(&|v| {
-                if self.log {
-                    short_number(10f64.powf(*v))
-                } else {
-                    format!("{v:.4}")
-                }
-            })
-            .label_style(("sans-serif", 13))
-            .draw()
-            .map_err(draw_err)?;
-        let step = (self.hi - self.lo) / LEVELS as f64;
-        scale
-            .draw_series((0..LEVELS).map(|k| {
-                let v = self.lo + k as f64 * step;
-                Rectangle::new([(0.0, v), (1.0, v + step)], level_colour(k).filled())
-            }))
-            .map_err(draw_err)?;
+        self.draw_scale(&bar)?;
         Ok(())
     }
 }

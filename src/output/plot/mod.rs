@@ -7,6 +7,7 @@
 //! (`report`).
 
 mod clearance;
+mod clip;
 mod dragon;
 mod figure;
 mod forces;
