@@ -133,6 +133,8 @@ class Comparison(TypedDict):
     max_joint_error: float
     max_path_error: float
     engine_steps: int
+    summary: dict[str, Any]
+    """The summary ``benchdragon compare`` writes as ``summary.json``."""
 
 class Sweep(TypedDict):
     """What ``sweep`` returns: one entry per grid point."""

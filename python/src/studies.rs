@@ -5,8 +5,7 @@ use crate::error::{scene_error, sweep_error};
 use crate::interrupt::run_interruptible;
 use crate::result::PyRunResult;
 use crate::scene::{check_values, PyScene};
-use benchdragon::compare::{common_states, compare_states, locate};
-use benchdragon::run::{run_analytic, run_engine_with_progress};
+use benchdragon::run::{compare_runs, run_analytic, run_engine_with_progress};
 use benchdragon::scene::{Override, SceneError as RustSceneError};
 use benchdragon::sweep::{grid_size, sweep as rust_sweep, SweepError, SweepPoint};
 use numpy::{PyArray1, PyArrayMethods};
@@ -36,17 +35,9 @@ pub fn compare<'py>(py: Python<'py>, scene: &PyScene) -> PyResult<Bound<'py, PyD
         (runs, start.elapsed().as_secs_f64())
     })?;
     let (analytic, analytic_seconds, engine, figures) = runs.map_err(|e| scene_error(py, e))?;
-    let (a, e) = common_states(&analytic.states, &engine.states);
-    let c = compare_states(&a, &e);
-    let path = checked.path.as_ref();
-    let site = |row: Option<benchdragon::compare::ComparisonRow>,
-                error: fn(&benchdragon::compare::ComparisonRow) -> f64| {
-        row.and_then(|r| locate(path, &a, &r, error(&r)))
-            .map(|s| serde_json::to_value(s).unwrap_or(serde_json::Value::Null))
-            .unwrap_or(serde_json::Value::Null)
-    };
-    let worst_position = site(c.worst_position, |r| r.position_error);
-    let worst_speed = site(c.worst_speed, |r| r.speed_error.abs());
+    let compared = compare_runs(&checked, analytic, engine, figures);
+    let c = &compared.comparison;
+    let summary = serde_json::to_value(&compared.summary).unwrap_or(serde_json::Value::Null);
     let n = c.per_time.len();
     let handles = c.rows.len().checked_div(n).unwrap_or(0);
     let t: Vec<f64> = c.per_time.iter().map(|p| p.0).collect();
@@ -62,18 +53,26 @@ pub fn compare<'py>(py: Python<'py>, scene: &PyScene) -> PyResult<Bound<'py, PyD
     out.set_item("max_position_error", c.max_position_error)?;
     out.set_item("rms_position_error", c.rms_position_error)?;
     out.set_item("max_speed_error", c.max_speed_error)?;
-    out.set_item("max_position_error_at", crate::json::to_python(py, &worst_position)?)?;
-    out.set_item("max_speed_error_at", crate::json::to_python(py, &worst_speed)?)?;
-    out.set_item("max_joint_error", figures.max_joint_error)?;
-    out.set_item("max_path_error", figures.max_path_error)?;
-    out.set_item("engine_steps", figures.steps)?;
+    out.set_item(
+        "max_position_error_at",
+        crate::json::to_python(py, &summary["max_position_error_at"])?,
+    )?;
+    out.set_item(
+        "max_speed_error_at",
+        crate::json::to_python(py, &summary["max_speed_error_at"])?,
+    )?;
+    out.set_item("max_joint_error", compared.engine_figures.max_joint_error)?;
+    out.set_item("max_path_error", compared.engine_figures.max_path_error)?;
+    out.set_item("engine_steps", compared.engine_figures.steps)?;
+    // The summary `benchdragon compare` writes as summary.json.
+    out.set_item("summary", crate::json::to_python(py, &summary)?)?;
     out.set_item(
         "analytic",
-        PyRunResult::new(py, analytic, Arc::clone(&checked), analytic_seconds)?,
+        PyRunResult::new(py, compared.analytic, Arc::clone(&checked), analytic_seconds)?,
     )?;
     out.set_item(
         "engine",
-        PyRunResult::new(py, engine, Arc::clone(&checked), seconds - analytic_seconds)?,
+        PyRunResult::new(py, compared.engine, Arc::clone(&checked), seconds - analytic_seconds)?,
     )?;
     Ok(out)
 }

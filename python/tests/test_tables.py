@@ -129,6 +129,8 @@ def test_compare_equals_the_cli_compare(tmp_path):
         "max_speed_error_at",
     ):
         assert got[key] == expected[key], key
+    # The whole of the CLI's summary.json, key for key.
+    assert got["summary"] == expected
     assert got["t"].shape == (expected["samples"],)
     assert got["position_error"].shape == (expected["samples"], 224)
     assert got["position_error"].max() == got["max_position_error"]

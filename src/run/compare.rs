@@ -32,6 +32,12 @@ pub fn compare_scene(
 ) -> Result<SceneComparison, SceneError> {
     let analytic = run_analytic(scene)?;
     let (engine, figures) = run_engine_with_progress(scene, progress, cancel)?;
+    Ok(compare_runs(scene, analytic, engine, figures))
+}
+
+/// The comparison of `scene`'s two runs, already made: the analytic one and
+/// the engine one with its health figures.
+pub fn compare_runs(scene: &Scene, analytic: Report, engine: Report, figures: EngineFigures) -> SceneComparison {
     let (a, e) = common_states(&analytic.states, &engine.states);
     let c = compare_states(&a, &e);
     let path = scene.path.as_ref();
@@ -74,11 +80,11 @@ pub fn compare_scene(
         loads: (!analytic.loads.is_empty() && !engine.loads.is_empty())
             .then(|| compare_loads(&analytic.loads, &engine.loads)),
     };
-    Ok(SceneComparison {
+    SceneComparison {
         analytic,
         engine,
         engine_figures: figures,
         comparison: c,
         summary,
-    })
+    }
 }

@@ -20,7 +20,7 @@ mod report;
 
 pub use self::analytic::run_analytic;
 pub use self::checks::{check_chain, check_continuous, check_start_clear, CHORD_TOLERANCE};
-pub use self::compare::{compare_scene, SceneComparison};
+pub use self::compare::{compare_runs, compare_scene, SceneComparison};
 pub use self::engine::{check_engine_cost, run_engine, run_engine_with_progress, EngineFigures};
 pub use self::errors::{continuity_error, engine_error, model_error, study_error};
 pub use self::report::{new_report, rows_at};
