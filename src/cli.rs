@@ -114,6 +114,19 @@ pub enum Command {
         #[arg(long, short)]
         quiet: bool,
     },
+    /// Serve the live formation explorer: a local page that reruns a scene
+    /// at every edit and draws it; prints the URL to open.
+    Serve {
+        /// Scene files, or folders of them, offered on the page (the only
+        /// files the server reads; it writes none).
+        scenes: Vec<PathBuf>,
+        /// Address to listen on; another than 127.0.0.1 lets other machines in.
+        #[arg(long, default_value = "127.0.0.1")]
+        host: std::net::IpAddr,
+        /// Port (0: a free one).
+        #[arg(long, default_value_t = 0)]
+        port: u16,
+    },
 }
 
 /// The models.
@@ -494,6 +507,12 @@ pub fn run() -> anyhow::Result<()> {
             }
             Ok(())
         }
+        Command::Serve { scenes, host, port } => crate::serve::serve(crate::serve::ServeOptions {
+            scenes,
+            host,
+            port,
+            ..Default::default()
+        }),
     }
 }
 

@@ -32,6 +32,7 @@ pub mod output;
 pub mod path;
 pub mod run;
 pub mod scene;
+pub mod serve;
 pub mod studies;
 pub mod sweep;
 pub mod units;

@@ -271,7 +271,7 @@ fn check_model(m: &AnimationModel<'_>, handles: usize, boards: usize) -> Result<
 
 /// Indices of at most `max` of `n` frames, evenly spread, first and last
 /// always kept.
-fn subsample(n: usize, max: usize) -> Vec<usize> {
+pub(crate) fn subsample(n: usize, max: usize) -> Vec<usize> {
     if n <= max {
         return (0..n).collect();
     }

@@ -33,3 +33,6 @@ pub use self::plot::{
 pub use self::summary::{human_summary, summary_json};
 pub use self::table::{ContactReport, Report, ReportRow};
 pub use self::xlsx::{contact_workbook, trajectory_workbook};
+// For `serve`'s drawings: the same path samples and frame choice as the animation page.
+pub(crate) use self::animate::subsample;
+pub(crate) use self::plot::path_around;

@@ -1,0 +1,230 @@
+//! Admission of runs: at most `runs` at a time (one per core by default,
+//! a semaphore), at most `max_waiting` more waiting, the rest refused at
+//! once with a JSON `busy` error. Each client (the page's id) has one lane
+//! for edits and one for engine runs; a newer request in a lane cancels the
+//! older one's [`CancelToken`]: a queued run is then skipped, an engine run
+//! stops at its next step. Dropping a [`Ticket`] (its request gone because
+//! the client went away) cancels it too.
+//!
+//! Runs execute on tokio's blocking pool; a panic there is caught at this
+//! boundary (`catch_unwind`, a last resort: the models return errors for
+//! every input a user can reach) and answered as an `internal` error. The
+//! analytic model has no cancel points, so a run past its time budget is
+//! answered with a `budget` error while its thread finishes; it keeps its
+//! permit until then, so the runs in flight never exceed `runs`.
+
+use super::api_error::ApiError;
+use crate::cancel::CancelToken;
+use axum::http::StatusCode;
+use std::collections::HashMap;
+use std::panic::AssertUnwindSafe;
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+use tokio::sync::Semaphore;
+
+/// Longest client id kept (bytes); longer ids are cut.
+const MAX_CLIENT_ID: usize = 64;
+
+/// The run queue shared by all requests.
+#[derive(Debug)]
+pub struct RunQueue {
+    permits: Arc<Semaphore>,
+    runs: usize,
+    max_waiting: usize,
+    waiting: AtomicUsize,
+    next: AtomicU64,
+    lanes: Mutex<HashMap<(String, &'static str), (u64, CancelToken)>>,
+}
+
+/// One request's claim on its client's lane; cancels its run when dropped
+/// before [`Ticket::finish`].
+#[derive(Debug)]
+pub struct Ticket {
+    queue: Arc<RunQueue>,
+    key: (String, &'static str),
+    generation: u64,
+    token: CancelToken,
+    finished: bool,
+}
+
+impl RunQueue {
+    /// A queue running at most `runs` (≥ 1) at once with at most
+    /// `max_waiting` more waiting.
+    pub fn new(runs: usize, max_waiting: usize) -> Arc<Self> {
+        let runs = runs.max(1);
+        Arc::new(Self {
+            permits: Arc::new(Semaphore::new(runs)),
+            runs,
+            max_waiting,
+            waiting: AtomicUsize::new(0),
+            next: AtomicU64::new(0),
+            lanes: Mutex::new(HashMap::new()),
+        })
+    }
+
+    /// Runs in flight now (for tests and the status route).
+    pub fn running(&self) -> usize {
+        self.runs - self.permits.available_permits()
+    }
+
+    /// Claims `lane` (`"edit"`, `"engine"`) of `client`, cancelling the run
+    /// that held it.
+    pub fn begin(self: &Arc<Self>, client: &str, lane: &'static str) -> Ticket {
+        let mut id = client.to_string();
+        if id.len() > MAX_CLIENT_ID {
+            let mut cut = MAX_CLIENT_ID;
+            while !id.is_char_boundary(cut) {
+                cut -= 1;
+            }
+            id.truncate(cut);
+        }
+        let key = (id, lane);
+        let generation = self.next.fetch_add(1, Ordering::Relaxed);
+        let token = CancelToken::new();
+        let old = self
+            .lanes
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .insert(key.clone(), (generation, token.clone()));
+        if let Some((_, old)) = old {
+            old.cancel();
+        }
+        Ticket {
+            queue: Arc::clone(self),
+            key,
+            generation,
+            token,
+            finished: false,
+        }
+    }
+
+    /// Runs `work` on the blocking pool once a permit is free, within
+    /// `budget`. Refused at once with `busy` when the queue is full; skipped
+    /// with `superseded` when `token` was cancelled while it waited.
+    pub async fn run<T, W>(&self, token: &CancelToken, budget: Duration, work: W) -> Result<T, ApiError>
+    where
+        T: Send + 'static,
+        W: FnOnce(&CancelToken) -> Result<T, ApiError> + Send + 'static,
+    {
+        let waiting = self.waiting.fetch_add(1, Ordering::SeqCst);
+        let permit = if waiting >= self.max_waiting + self.permits.available_permits() {
+            None
+        } else {
+            let p = Arc::clone(&self.permits).acquire_owned().await;
+            p.ok()
+        };
+        self.waiting.fetch_sub(1, Ordering::SeqCst);
+        let Some(permit) = permit else {
+            return Err(ApiError::new(
+                StatusCode::SERVICE_UNAVAILABLE,
+                "busy",
+                format!(
+                    "the server is busy: {} runs in flight and {} waiting (its limits); try again shortly",
+                    self.runs, self.max_waiting
+                ),
+            ));
+        };
+        if token.is_cancelled() {
+            return Err(superseded());
+        }
+        let t = token.clone();
+        let handle = tokio::task::spawn_blocking(move || {
+            let _permit = permit;
+            std::panic::catch_unwind(AssertUnwindSafe(|| work(&t)))
+        });
+        match tokio::time::timeout(budget, handle).await {
+            Err(_) => {
+                token.cancel();
+                Err(ApiError::new(
+                    StatusCode::SERVICE_UNAVAILABLE,
+                    "budget",
+                    format!(
+                        "the run took longer than the server's budget of {} s; shorten time.end or coarsen time.step",
+                        budget.as_secs_f64()
+                    ),
+                ))
+            }
+            Ok(Err(join)) => Err(internal(&format!("the run's thread failed: {join}"))),
+            Ok(Ok(Err(panic))) => {
+                let what = panic
+                    .downcast_ref::<&str>()
+                    .map(|s| s.to_string())
+                    .or_else(|| panic.downcast_ref::<String>().cloned())
+                    .unwrap_or_else(|| "no message".to_string());
+                Err(internal(&format!(
+                    "the run panicked ({what}); this is a bug, please report it"
+                )))
+            }
+            Ok(Ok(Ok(r))) => r,
+        }
+    }
+}
+
+impl Ticket {
+    /// The token the run checks.
+    pub fn token(&self) -> &CancelToken {
+        &self.token
+    }
+    /// Marks the request answered: dropping the ticket no longer cancels.
+    pub fn finish(mut self) {
+        self.finished = true;
+    }
+}
+
+impl Drop for Ticket {
+    fn drop(&mut self) {
+        if !self.finished {
+            self.token.cancel();
+        }
+        let mut lanes = self.queue.lanes.lock().unwrap_or_else(|p| p.into_inner());
+        if lanes.get(&self.key).is_some_and(|(g, _)| *g == self.generation) {
+            lanes.remove(&self.key);
+        }
+    }
+}
+
+/// The error of a run a newer request of the same client replaced.
+pub(super) fn superseded() -> ApiError {
+    ApiError::new(
+        StatusCode::CONFLICT,
+        "superseded",
+        "superseded by a newer request from the same page",
+    )
+}
+
+fn internal(message: &str) -> ApiError {
+    ApiError::new(StatusCode::INTERNAL_SERVER_ERROR, "internal", message)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[tokio::test]
+    async fn a_newer_edit_cancels_the_older_and_the_lane_is_freed() {
+        let q = RunQueue::new(1, 4);
+        let a = q.begin("page", "edit");
+        let b = q.begin("page", "edit");
+        assert!(a.token().is_cancelled());
+        assert!(!b.token().is_cancelled());
+        let r = q.run(a.token(), Duration::from_secs(5), |_| Ok(1)).await;
+        assert_eq!(r.unwrap_err().kind, "superseded");
+        let r = q.run(b.token(), Duration::from_secs(5), |_| Ok(2)).await;
+        assert_eq!(r.unwrap(), 2);
+        b.finish();
+        drop(a);
+        assert!(q.lanes.lock().unwrap().is_empty());
+    }
+
+    #[tokio::test]
+    async fn a_panic_is_an_internal_error() {
+        let q = RunQueue::new(1, 4);
+        let t = q.begin("page", "edit");
+        let r: Result<(), _> = q.run(t.token(), Duration::from_secs(5), |_| panic!("boom")).await;
+        let e = r.unwrap_err();
+        assert_eq!(e.kind, "internal");
+        assert!(e.message.contains("boom"));
+        assert_eq!(q.running(), 0);
+    }
+}
