@@ -26,13 +26,13 @@ use super::results_zip::results_zip;
 use super::server::ServeLimits;
 use crate::run::run_analytic;
 use crate::scene::parse_scene;
-use axum::body::Bytes;
-use axum::extract::rejection::BytesRejection;
-use axum::extract::{DefaultBodyLimit, Path, State};
+use axum::body::Body;
+use axum::extract::{Path, State};
 use axum::http::{header, HeaderMap, StatusCode};
 use axum::response::{Html, IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
+use futures_util::StreamExt as _;
 use serde_json::json;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
@@ -51,8 +51,8 @@ pub(super) struct AppState {
     pub anonymous: AtomicU64,
 }
 
-/// The router over `state`, with the body cap, the body read timeout and
-/// the panic catcher.
+/// The router over `state`, with the body read timeout and the panic
+/// catcher (the body cap is [`scene_input`]'s).
 pub(super) fn router(state: Arc<AppState>) -> Router {
     let limits = state.limits;
     Router::new()
@@ -72,7 +72,6 @@ pub(super) fn router(state: Arc<AppState>) -> Router {
             ApiError::new(StatusCode::METHOD_NOT_ALLOWED, "bad_request", "method not allowed here")
         })
         .with_state(state)
-        .layer(DefaultBodyLimit::max(limits.body_bytes))
         .layer(tower_http::timeout::RequestBodyTimeoutLayer::new(limits.body_timeout))
         .layer(tower_http::catch_panic::CatchPanicLayer::custom(|_| {
             ApiError::new(
@@ -110,41 +109,50 @@ async fn status(State(s): State<Arc<AppState>>) -> Json<serde_json::Value> {
     }))
 }
 
-/// The scene text of a request and the file name its errors carry.
-fn scene_input(
-    s: &AppState,
-    headers: &HeaderMap,
-    body: Result<Bytes, BytesRejection>,
-) -> Result<(String, String), ApiError> {
-    let body = body.map_err(|r| {
-        if r.status() == StatusCode::PAYLOAD_TOO_LARGE {
-            ApiError::new(
-                StatusCode::PAYLOAD_TOO_LARGE,
-                "too_large",
-                format!(
-                    "the scene text is larger than the server's cap of {} bytes",
-                    s.limits.body_bytes
-                ),
-            )
-        } else {
+/// The scene text of a request and the file name its errors carry. A body
+/// announced or found larger than the cap is refused (`too_large`) without
+/// reading further; one that does not arrive in time is a `bad_request`.
+async fn scene_input(s: &AppState, headers: &HeaderMap, body: Body) -> Result<(String, String), ApiError> {
+    let cap = s.limits.body_bytes;
+    let too_large = || {
+        ApiError::new(
+            StatusCode::PAYLOAD_TOO_LARGE,
+            "too_large",
+            format!("the scene text is larger than the server's cap of {cap} bytes"),
+        )
+    };
+    let announced = headers
+        .get(header::CONTENT_LENGTH)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|v| v.parse::<u64>().ok());
+    if announced.is_some_and(|n| n > cap as u64) {
+        return Err(too_large());
+    }
+    let mut bytes = Vec::with_capacity(announced.map_or(0, |n| n as usize));
+    let mut stream = body.into_data_stream();
+    while let Some(chunk) = stream.next().await {
+        let chunk = chunk.map_err(|e| {
             ApiError::new(
                 StatusCode::BAD_REQUEST,
                 "bad_request",
                 format!(
-                    "the request body could not be read (it must arrive within {} s): {}",
-                    s.limits.body_timeout.as_secs_f64(),
-                    r.body_text()
+                    "the request body could not be read (it must arrive within {} s): {e}",
+                    s.limits.body_timeout.as_secs_f64()
                 ),
             )
+        })?;
+        if bytes.len() + chunk.len() > cap {
+            return Err(too_large());
         }
-    })?;
+        bytes.extend_from_slice(&chunk);
+    }
     let file = headers
         .get("x-scene")
         .and_then(|v| v.to_str().ok())
         .and_then(|v| v.parse::<usize>().ok())
         .and_then(|i| s.catalog.get(i))
         .map_or_else(|| "untitled.ron".to_string(), |e| e.file.clone());
-    let text = String::from_utf8(body.to_vec()).map_err(|e| {
+    let text = String::from_utf8(bytes).map_err(|e| {
         ApiError::new(
             StatusCode::BAD_REQUEST,
             "bad_request",
@@ -166,12 +174,8 @@ fn client(s: &AppState, headers: &HeaderMap) -> String {
     }
 }
 
-async fn run_edit(
-    State(s): State<Arc<AppState>>,
-    headers: HeaderMap,
-    body: Result<Bytes, BytesRejection>,
-) -> Result<Response, ApiError> {
-    let (file, text) = scene_input(&s, &headers, body)?;
+async fn run_edit(State(s): State<Arc<AppState>>, headers: HeaderMap, body: Body) -> Result<Response, ApiError> {
+    let (file, text) = scene_input(&s, &headers, body).await?;
     let ticket = s.queue.begin(&client(&s, &headers), "edit");
     let bytes = s
         .queue
@@ -192,12 +196,8 @@ async fn run_edit(
         .into_response())
 }
 
-async fn run_engine(
-    State(s): State<Arc<AppState>>,
-    headers: HeaderMap,
-    body: Result<Bytes, BytesRejection>,
-) -> Result<Response, ApiError> {
-    let (file, text) = scene_input(&s, &headers, body)?;
+async fn run_engine(State(s): State<Arc<AppState>>, headers: HeaderMap, body: Body) -> Result<Response, ApiError> {
+    let (file, text) = scene_input(&s, &headers, body).await?;
     let ticket = s.queue.begin(&client(&s, &headers), "engine");
     Ok(engine_response(
         Arc::clone(&s.queue),
@@ -208,12 +208,8 @@ async fn run_engine(
     ))
 }
 
-async fn run_results(
-    State(s): State<Arc<AppState>>,
-    headers: HeaderMap,
-    body: Result<Bytes, BytesRejection>,
-) -> Result<Response, ApiError> {
-    let (file, text) = scene_input(&s, &headers, body)?;
+async fn run_results(State(s): State<Arc<AppState>>, headers: HeaderMap, body: Body) -> Result<Response, ApiError> {
+    let (file, text) = scene_input(&s, &headers, body).await?;
     let ticket = s.queue.begin(&client(&s, &headers), "results");
     let (stem, bytes) = s
         .queue
