@@ -199,6 +199,10 @@ async function runNow() {
   bd.shown = bd.answered = seq;
   updateGutter();
   if (!bd.view) fitView();
+  if (bd.wantT !== undefined) {
+    bd.t = bd.wantT;
+    delete bd.wantT;
+  }
   const times = bd.result.header.times;
   if (times.length) bd.t = Math.min(Math.max(bd.t, times[0]), times[times.length - 1]);
   drawAll();
@@ -650,7 +654,9 @@ async function start() {
     b.addEventListener("click", () => openScene(e));
     box.append(b);
   }
-  const wanted = new URLSearchParams(location.hash.slice(1)).get("scene");
+  const hash = new URLSearchParams(location.hash.slice(1));
+  const wanted = hash.get("scene");
+  if (hash.get("t") !== null && isFinite(Number(hash.get("t")))) bd.wantT = Number(hash.get("t"));
   const first = bd.scenes.find((e) => e.stem === wanted) || bd.scenes[0];
   if (first) await openScene(first);
   else drawAll();
