@@ -112,7 +112,7 @@ pub fn drawing_bytes(scene: &Scene, report: &Report) -> Vec<u8> {
         "fastest": fastest.map(|(h, v, t)| json!({"handle": h, "speed": v, "t": t})),
     });
     let mut text = header.to_string().into_bytes();
-    while text.len() % 4 != 0 {
+    while !text.len().is_multiple_of(4) {
         text.push(b' ');
     }
     let floats = frames.len() * handles * 2 + handles + path.len() * 2;

@@ -3,13 +3,13 @@
 //! change at once (analytic model on every edit), runs the engine on demand
 //! with its progress streamed, and downloads the files `run` writes.
 //!
-//! Layers: [`server`] binds, accepts and bounds connections; [`routes`]
-//! maps requests to runs; [`queue`] admits at most one run per core and a
-//! bounded queue, cancelling a client's older run; [`drawing`] packs a
-//! result into compact binary arrays for the page; [`engine_stream`] streams
-//! an engine run as JSON lines; [`results_zip`] packs a run's files;
-//! [`api_error`] turns every failure into a JSON body with the CLI's
-//! message; [`catalog`] holds the scene files named on the command line,
+//! Layers: `server.rs` binds, accepts and bounds connections; `routes.rs`
+//! maps requests to runs; `queue.rs` admits at most one run per core and a
+//! bounded queue, cancelling a client's older run; `drawing.rs` packs a
+//! result into compact binary arrays for the page; `engine_stream.rs` streams
+//! an engine run as JSON lines; `results_zip.rs` packs a run's files;
+//! `api_error.rs` turns every failure into a JSON body with the CLI's
+//! message; `catalog.rs` holds the scene files named on the command line,
 //! the only files the server reads. The page's HTML and script live in
 //! `assets/`, compiled in.
 

@@ -26,6 +26,9 @@ use tokio::sync::Semaphore;
 /// Longest client id kept (bytes); longer ids are cut.
 const MAX_CLIENT_ID: usize = 64;
 
+/// A client's lane: (client id, lane name).
+type LaneKey = (String, &'static str);
+
 /// The run queue shared by all requests.
 #[derive(Debug)]
 pub struct RunQueue {
@@ -34,7 +37,8 @@ pub struct RunQueue {
     max_waiting: usize,
     waiting: AtomicUsize,
     next: AtomicU64,
-    lanes: Mutex<HashMap<(String, &'static str), (u64, CancelToken)>>,
+    /// Each lane's current run: its generation and token.
+    lanes: Mutex<HashMap<LaneKey, (u64, CancelToken)>>,
 }
 
 /// One request's claim on its client's lane; cancels its run when dropped
@@ -42,7 +46,7 @@ pub struct RunQueue {
 #[derive(Debug)]
 pub struct Ticket {
     queue: Arc<RunQueue>,
-    key: (String, &'static str),
+    key: LaneKey,
     generation: u64,
     token: CancelToken,
     finished: bool,

@@ -7,7 +7,7 @@
 //! | `GET /`, `GET /app.js` | the page ([`INDEX_HTML`], [`APP_JS`]) |
 //! | `GET /api/scenes` | `[{id, file, stem}]`, the command line's scenes |
 //! | `GET /api/scenes/{id}` | that file's text, read now |
-//! | `POST /api/run` | scene text → drawing ([`super::drawing`]) |
+//! | `POST /api/run` | scene text → drawing (`drawing.rs`) |
 //! | `POST /api/engine` | scene text → engine run's JSON lines |
 //! | `POST /api/results` | scene text → zip of the files `run` writes |
 //! | `GET /api/status` | runs in flight and the limits |

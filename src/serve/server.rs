@@ -3,7 +3,7 @@
 //! the cap gets a JSON `busy` answer and is closed), hyper's HTTP/1 with a
 //! header-read timeout (a client that sends its headers slowly is cut off),
 //! a write timeout on every socket (a client that stops reading cannot hold
-//! its connection), and the routes of [`super::routes`].
+//! its connection), and the routes of `routes.rs`.
 //!
 //! [`Server::start`] returns once the socket is bound, so tests start a
 //! server in-process on port 0 and read its address; [`serve`] is the
