@@ -99,6 +99,13 @@ fn the_page_reruns_edits_shows_errors_drags_points_and_runs_the_engine() {
         .unwrap();
     let truth = model_contact_time(&q2);
     assert!((shown - truth).abs() < 1e-6, "page {shown} s, model {truth} s");
+    // The head board touches board 9 (0-based 0 and 8, as tests/animate_browser.rs draws them).
+    assert_eq!(b.eval("bd.result.header.contact.boards"), serde_json::json!([0, 8]));
+    assert!(b
+        .eval("document.getElementById('summary').textContent")
+        .as_str()
+        .unwrap()
+        .contains("boards 1 and 9"));
     std::fs::write(dir.join("q2.png"), b.screenshot()).unwrap();
     let before = seq(&mut b);
     b.eval("(() => { const i = document.getElementById('ctl-pitch'); i.value = '0.5'; i.dispatchEvent(new Event('input')); return true; })()");

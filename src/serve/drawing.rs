@@ -16,7 +16,7 @@
 //! last kept (`Float32` rounds positions to about 4 µm at 30 m, far below a
 //! pixel); the full table is only in the downloaded results.
 
-use crate::analytic::{min_separation, AnalyticModel, HeadIntegrator, HeadMotion};
+use crate::analytic::{min_separation, AnalyticModel, HeadIntegrator, HeadMotion, HeadSpec};
 use crate::chain::ChainState;
 use crate::output::{path_around, subsample as spread, summary_json, Report};
 use crate::scene::Scene;
@@ -49,11 +49,13 @@ pub fn drawing_bytes(scene: &Scene, report: &Report) -> Vec<u8> {
     // RK4 table rebuilt) serves.
     let head = HeadMotion::new(
         scene.path.as_ref(),
-        scene.head_q0,
-        scene.head_speed,
-        HeadIntegrator::ClosedForm,
-        scene.times[0],
-        scene.t_end,
+        HeadSpec {
+            q0: scene.head_q0,
+            speed: scene.head_speed,
+            integrator: HeadIntegrator::ClosedForm,
+            t_min: scene.times[0],
+            t_max: scene.t_end,
+        },
     );
     let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head);
     let clearance_frames = spread(frames.len(), CLEARANCE_FRAMES);
@@ -104,7 +106,7 @@ pub fn drawing_bytes(scene: &Scene, report: &Report) -> Vec<u8> {
         "boards": boards,
         "contact": report.contact.as_ref().map(|c| json!({
             "time": c.time,
-            "boards": [c.boards.0 - 1, c.boards.1 - 1],
+            "boards": [c.boards.0, c.boards.1],
             "frame": frames.len() - 1,
         })),
         "clearance": clearance.map(|g| json!({"gap": g.gap, "boards": [g.boards.0, g.boards.1], "t": g.t})),

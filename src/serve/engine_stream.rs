@@ -13,9 +13,8 @@
 
 use super::api_error::ApiError;
 use super::queue::{RunQueue, Ticket};
-use crate::compare::compare_states;
-use crate::output::{subsample, Report};
-use crate::run::{check_engine_cost, run_analytic, run_engine_with_progress, EngineFigures};
+use crate::output::subsample;
+use crate::run::{check_engine_cost, compare_scene, SceneComparison};
 use crate::scene::parse_scene;
 use axum::body::{Body, Bytes};
 use axum::http::header;
@@ -42,7 +41,6 @@ pub fn engine_response(queue: Arc<RunQueue>, ticket: Ticket, budget: Duration, t
             .run(&token, budget, move |cancel| {
                 let scene = parse_scene(&text, &file)?;
                 check_engine_cost(&scene)?;
-                let analytic = run_analytic(&scene)?;
                 let (t0, t1) = (scene.times[0], scene.t_end);
                 let _ = progress_tx.try_send(line(&json!({"started": {"t0": t0, "t1": t1}})));
                 let span = (t1 - t0).max(1e-300);
@@ -54,8 +52,8 @@ pub fn engine_response(queue: Arc<RunQueue>, ticket: Ticket, budget: Duration, t
                         let _ = progress_tx.try_send(line(&json!({"progress": f, "t": t})));
                     }
                 };
-                let (engine, figures) = run_engine_with_progress(&scene, &progress, cancel)?;
-                Ok::<_, ApiError>(comparison(&analytic, &engine, &figures))
+                let c = compare_scene(&scene, &progress, cancel)?;
+                Ok::<_, ApiError>(comparison(&c))
             })
             .await;
         let last = match result {
@@ -91,37 +89,19 @@ fn line(v: &Value) -> String {
     s
 }
 
-/// Engine against analytic at the instants both hold (as `compare`).
-fn comparison(analytic: &Report, engine: &Report, figures: &EngineFigures) -> Value {
-    let (a, e): (Vec<_>, Vec<_>) = analytic
-        .states
-        .iter()
-        .filter_map(|a| {
-            engine
-                .states
-                .iter()
-                .find(|e| (e.t - a.t).abs() < 1e-9)
-                .map(|e| (a.clone(), e.clone()))
-        })
-        .unzip();
-    let c = compare_states(&a, &e);
-    let per_time: Vec<[f64; 3]> = subsample(c.per_time.len(), MAX_COMPARED_TIMES)
+/// The `compare` command's summary, with the error at each compared
+/// sample (at most [`MAX_COMPARED_TIMES`]).
+fn comparison(c: &SceneComparison) -> Value {
+    let per_time: Vec<[f64; 3]> = subsample(c.comparison.per_time.len(), MAX_COMPARED_TIMES)
         .into_iter()
         .map(|i| {
-            let (t, p, v) = c.per_time[i];
+            let (t, p, v) = c.comparison.per_time[i];
             [t, p, v]
         })
         .collect();
-    json!({
-        "samples": c.per_time.len(),
-        "max_position_error": c.max_position_error,
-        "rms_position_error": c.rms_position_error,
-        "max_speed_error": c.max_speed_error,
-        "per_time": per_time,
-        "max_joint_error": figures.max_joint_error,
-        "max_path_error": figures.max_path_error,
-        "engine_steps": figures.steps,
-        "analytic_contact_time": analytic.contact.as_ref().map(|c| c.time),
-        "engine_contact_time": engine.contact.as_ref().map(|c| c.time),
-    })
+    let mut v = serde_json::to_value(&c.summary).unwrap_or_else(|e| json!({ "summary_error": e.to_string() }));
+    v["per_time"] = json!(per_time);
+    v["analytic_contact_time"] = json!(c.analytic.contact.as_ref().map(|c| c.time));
+    v["engine_contact_time"] = json!(c.engine.contact.as_ref().map(|c| c.time));
+    v
 }
