@@ -35,7 +35,7 @@ pub fn check_continuous(scene: &Scene, model: &AnalyticModel<'_>, states: &[Chai
 }
 
 /// Refuses a start at which two non-neighbour boards overlap, for studies
-/// that do not allow it ([`Study::refuses_start_overlap`]): such a start
+/// that do not allow it ([`Study::refuses_start_overlap`](crate::scene::Study::refuses_start_overlap)): such a start
 /// is almost always a path that crosses itself under the dragon, or a start
 /// too deep in a tight spiral, and no board can be where the scene puts it.
 pub fn check_start_clear(scene: &Scene, model: &AnalyticModel<'_>, start: &ChainState) -> Result<(), SceneError> {
