@@ -13,7 +13,7 @@ mod shift;
 
 pub use self::collision::{first_contact, Contact, ContactOptions};
 pub use self::continuity::{check_continuity, ContinuityOptions, Discontinuity};
-pub use self::separation::{first_overlap, min_separation, PairGap};
+pub use self::separation::{first_overlap, min_separation, min_separation_of, PairGap};
 // Head motion is shared with the engine model; re-exported here for convenience.
 pub use self::model::{AnalyticModel, ModelError};
 pub use crate::motion::{HeadError, HeadIntegrator, HeadMotion, HeadSpec};

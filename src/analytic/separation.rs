@@ -6,7 +6,7 @@
 use super::broad_phase::{Disc, DiscGrid};
 use super::AnalyticModel;
 use crate::chain::ChainState;
-use crate::dragon::{sat_gap, BoardPose};
+use crate::dragon::{sat_gap, BoardPose, DragonSpec};
 use crate::units::{Meter, Second};
 
 /// A gap between a pair of boards at an instant.
@@ -84,8 +84,11 @@ pub fn first_overlap(model: &AnalyticModel<'_>, st: &ChainState) -> Option<PairG
 /// Smallest gap (m) over the non-neighbour pairs whose bounding circles come
 /// within `margin` (m) at the state given, or `None` if no pair does.
 pub fn min_separation(model: &AnalyticModel<'_>, st: &ChainState, margin: Meter) -> Option<PairGap> {
-    let poses: Vec<BoardPose> = (0..st.len().saturating_sub(1))
-        .map(|k| st.board(model.dragon, k))
-        .collect();
+    min_separation_of(model.dragon, st, margin)
+}
+
+/// [`min_separation`] of the boards of `dragon` at `st`, without a model.
+pub fn min_separation_of(dragon: &DragonSpec, st: &ChainState, margin: Meter) -> Option<PairGap> {
+    let poses: Vec<BoardPose> = (0..st.len().saturating_sub(1)).map(|k| st.board(dragon, k)).collect();
     smallest_gap(&poses, margin, &mut DiscGrid::default()).map(|(gap, boards)| PairGap { t: st.t, gap, boards })
 }

@@ -24,9 +24,10 @@ pub use self::animate::{
 pub use self::comparison::{comparison_files, human_comparison, ComparePitchCheck, CompareSummary, CompareSweeps};
 pub use self::config::{Labels, OutputConfig};
 pub use self::csv::trajectory_csv;
+pub(crate) use self::dir::kind;
 pub use self::dir::{
-    check_name, check_out_folder, write_report, write_reports, OutputError, ReportFolder, LOCK_FILE, LOCK_WAIT,
-    MAX_NAME_BYTES,
+    check_name, check_out_folder, with_out_lock, write_report, write_reports, OutputError, ReportFolder, LOCK_FILE,
+    LOCK_WAIT, MAX_NAME_BYTES,
 };
 pub use self::figures::{
     ClearanceFigures, EngineMaxHeadSpeedFigures, EngineMinPitchFigures, EnginePitchVerdict, EngineRunFigures, GridPeak,

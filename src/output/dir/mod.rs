@@ -39,7 +39,7 @@ mod names;
 mod swap;
 
 use self::lock::lock;
-pub(super) use self::names::kind;
+pub(crate) use self::names::kind;
 pub use self::names::{check_name, check_out_folder};
 use self::swap::{check_replaceable, recover, swap_in};
 use std::path::{Path, PathBuf};
@@ -183,6 +183,14 @@ pub fn write_reports(out: &Path, reports: &[ReportFolder]) -> Result<Vec<PathBuf
         dirs.push(dest);
     }
     Ok(dirs)
+}
+
+/// Runs `write` holding the lock on `out` (see the module doc), for
+/// writers that put single files into a folder of `out` with
+/// [`write_file_atomic`](super::write_file_atomic) (the sweep merge).
+pub fn with_out_lock<T, E: From<OutputError>>(out: &Path, write: impl FnOnce() -> Result<T, E>) -> Result<T, E> {
+    let _lock = lock(out, LOCK_WAIT)?;
+    write()
 }
 
 /// Sleeps for `BENCHDRAGON_TEST_PAUSE_BEFORE_SWAP_MS` (the module doc's
