@@ -11,6 +11,7 @@ mod dir;
 mod figures;
 mod file;
 mod files;
+mod loads;
 mod plot;
 mod scan;
 mod summary;
@@ -36,11 +37,12 @@ pub use self::figures::{
 };
 pub use self::file::{file_target, write_file_atomic};
 pub use self::files::{report_files, scene_files, FileOptions, FilesError};
+pub use self::loads::{loads_csv, loads_summary, loads_text, side_name};
 pub use self::plot::{
-    clearance_plot, dragon_picture, error_plot, picture_handles, report_pictures, shortening_plot, speed_heatmap,
-    speed_ratio_plot, study_pictures, sweep_plot, trajectory_plot, DragonPicture, ImageFormat, Mark, PlotError,
-    SCurveMarks, ShorteningPoint, SpeedRatios, StudyDragon, StudyPlot, SweepSeries, DEFAULT_PICTURE_SIZE,
-    HIGHLIGHT_FILL, LEVELS,
+    clearance_plot, dragon_picture, error_plot, force_heatmap, force_picture, picture_handles, report_pictures,
+    shortening_plot, speed_heatmap, speed_ratio_plot, study_pictures, sweep_plot, trajectory_plot, DragonPicture,
+    ImageFormat, Mark, PlotError, SCurveMarks, ShorteningPoint, SpeedRatios, StudyDragon, StudyPlot, SweepSeries,
+    DEFAULT_PICTURE_SIZE, HIGHLIGHT_FILL, LEVELS,
 };
 pub use self::scan::scan_csv;
 pub use self::summary::{human_summary, summary_json};

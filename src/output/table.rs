@@ -1,7 +1,7 @@
 //! `Report`: what a scene run produced, shared by every writer.
 
 use super::{EngineRunFigures, OutputConfig, StudyFigures};
-use crate::chain::ChainState;
+use crate::chain::{CarrierLoads, ChainState};
 use crate::dragon::DragonSpec;
 use crate::units::{Meter, MeterPerSecond, Second};
 use serde::Serialize;
@@ -64,4 +64,7 @@ pub struct Report {
     pub study_plot: Option<super::StudyPlot>,
     /// What to write.
     pub outputs: OutputConfig,
+    /// The carriers' forces at every sample (both sides at a curvature
+    /// jump), when `outputs.loads` asked for them.
+    pub loads: Vec<CarrierLoads>,
 }

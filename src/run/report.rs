@@ -20,6 +20,7 @@ pub fn new_report(scene: &Scene, model: &'static str) -> Report {
         extra_files: Vec::new(),
         study_plot: None,
         outputs: scene.outputs.clone(),
+        loads: Vec::new(),
     }
 }
 

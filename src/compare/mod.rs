@@ -7,6 +7,9 @@
 //! the time, the handle, its arc length and the path's curvature there, so
 //! that an error can be told apart as a curvature jump, an arc or a line.
 
+mod loads;
+
+pub use self::loads::{compare_loads, LoadComparison};
 use crate::chain::ChainState;
 use crate::path::Path;
 use crate::units::{Meter, MeterPerSecond, PerMeter, Second};
