@@ -16,7 +16,7 @@
 //! last kept (`Float32` rounds positions to about 4 µm at 30 m, far below a
 //! pixel); the full table is only in the downloaded results.
 
-use crate::analytic::{min_separation, AnalyticModel, HeadIntegrator, HeadMotion, HeadSpec};
+use crate::analytic::{min_separation_of, PairGap};
 use crate::chain::ChainState;
 use crate::output::{path_around, subsample as spread, summary_json, Report};
 use crate::scene::Scene;
@@ -45,29 +45,12 @@ pub fn drawing_bytes(scene: &Scene, report: &Report) -> Vec<u8> {
         frames.push(&c.state);
     }
     let handles = frames.first().map_or(0, |f| f.len());
-    // The clearance needs only the boards' poses: a closed-form head (no
-    // RK4 table rebuilt) serves.
-    let head = HeadMotion::new(
-        scene.path.as_ref(),
-        HeadSpec {
-            q0: scene.head_q0,
-            speed: scene.head_speed,
-            integrator: HeadIntegrator::ClosedForm,
-            t_min: scene.times[0],
-            t_max: scene.t_end,
-        },
-    );
-    let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head);
-    let clearance_frames = spread(frames.len(), CLEARANCE_FRAMES);
     let (clearance, path) = rayon::join(
         || {
             if report.contact.is_some() {
                 return None;
             }
-            clearance_frames
-                .par_iter()
-                .filter_map(|&i| min_separation(&model, frames[i], CLEARANCE_MARGIN))
-                .min_by(|a, b| a.gap.total_cmp(&b.gap).then(a.t.total_cmp(&b.t)))
+            smallest_clearance(scene, &frames)
         },
         || {
             path_around(
@@ -77,16 +60,7 @@ pub fn drawing_bytes(scene: &Scene, report: &Report) -> Vec<u8> {
             )
         },
     );
-    let mut ratio = vec![0.0f64; handles];
-    let mut fastest: Option<(usize, f64, f64)> = None;
-    for f in &frames {
-        for (h, &v) in f.speed.iter().enumerate() {
-            ratio[h] = ratio[h].max(v.abs() / scene.head_speed);
-            if fastest.is_none_or(|(_, best, _)| v.abs() > best) {
-                fastest = Some((h, v.abs(), f.t));
-            }
-        }
-    }
+    let (ratio, fastest) = speed_ratios(&frames, handles, scene.head_speed);
     let boards: Vec<[f64; 3]> = scene
         .dragon
         .boards()
@@ -113,6 +87,37 @@ pub fn drawing_bytes(scene: &Scene, report: &Report) -> Vec<u8> {
         "clearance_margin": CLEARANCE_MARGIN,
         "fastest": fastest.map(|(h, v, t)| json!({"handle": h, "speed": v, "t": t})),
     });
+    pack(&header, &frames, &ratio, &path)
+}
+
+/// The smallest clearance over [`CLEARANCE_FRAMES`] of the drawn frames.
+fn smallest_clearance(scene: &Scene, frames: &[&ChainState]) -> Option<PairGap> {
+    spread(frames.len(), CLEARANCE_FRAMES)
+        .par_iter()
+        .filter_map(|&i| min_separation_of(&scene.dragon, frames[i], CLEARANCE_MARGIN))
+        .min_by(|a, b| a.gap.total_cmp(&b.gap).then(a.t.total_cmp(&b.t)))
+}
+
+/// Each handle's largest speed over the frames ÷ the head's speed, and the
+/// fastest handle: (handle, speed (m/s), time (s)).
+fn speed_ratios(frames: &[&ChainState], handles: usize, head_speed: f64) -> (Vec<f64>, Option<(usize, f64, f64)>) {
+    let mut ratio = vec![0.0f64; handles];
+    let mut fastest: Option<(usize, f64, f64)> = None;
+    for f in frames {
+        for (h, &v) in f.speed.iter().enumerate() {
+            ratio[h] = ratio[h].max(v.abs() / head_speed);
+            if fastest.is_none_or(|(_, best, _)| v.abs() > best) {
+                fastest = Some((h, v.abs(), f.t));
+            }
+        }
+    }
+    (ratio, fastest)
+}
+
+/// The bytes: magic, header length, the header padded to 4 bytes, then the
+/// positions, ratios and path as little-endian `Float32`.
+fn pack(header: &serde_json::Value, frames: &[&ChainState], ratio: &[f64], path: &[(f64, f64)]) -> Vec<u8> {
+    let handles = ratio.len();
     let mut text = header.to_string().into_bytes();
     while !text.len().is_multiple_of(4) {
         text.push(b' ');
@@ -123,16 +128,16 @@ pub fn drawing_bytes(scene: &Scene, report: &Report) -> Vec<u8> {
     out.extend_from_slice(&(text.len() as u32).to_le_bytes());
     out.extend_from_slice(&text);
     let mut put = |x: f64| out.extend_from_slice(&(x as f32).to_le_bytes());
-    for f in &frames {
+    for f in frames {
         for p in &f.position {
             put(p.x);
             put(p.y);
         }
     }
-    for &r in &ratio {
+    for &r in ratio {
         put(r);
     }
-    for &(x, y) in &path {
+    for &(x, y) in path {
         put(x);
         put(y);
     }
