@@ -344,7 +344,7 @@ fn a_bad_areal_density_is_refused_naming_the_file_line_and_field() {
 fn the_loads_scene_writes_every_force_and_the_peaks() {
     let scene = load_scene(std::path::Path::new(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/scenes/q1_loads.ron"
+        "/scenes/loads_q1.ron"
     )))
     .unwrap();
     assert!(scene.dragon.boards().iter().all(|b| b.areal_density == 15.0));
