@@ -164,7 +164,8 @@ pub fn sweep<'py>(py: Python<'py>, scene: &PyScene, grid: &Bound<'py, PyDict>) -
     let boards: Vec<i64> = points
         .iter()
         .flat_map(|p| {
-            let (a, b) = p.colliding_boards.unwrap_or((0, 0));
+            // Numbered from 1 as in sweep.csv; 0 where there is no contact.
+            let (a, b) = p.colliding_boards.map_or((0, 0), |(a, b)| (a + 1, b + 1));
             [a as i64, b as i64]
         })
         .collect();
