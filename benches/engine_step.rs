@@ -8,7 +8,7 @@
 //! stepped on for ever, the head would reach the spiral's centre (at 60 Hz
 //! after about 442 s) and the model would stop.
 
-use benchdragon::analytic::{HeadIntegrator, HeadMotion, HeadSpec};
+use benchdragon::analytic::{HeadMotion, HeadSpec};
 use benchdragon::dragon::DragonSpec;
 use benchdragon::engine::{EngineModel, EngineSettings};
 use benchdragon::path::Spiral;
@@ -32,16 +32,7 @@ fn engine_step(c: &mut Criterion) {
     group.throughput(Throughput::Elements(STEPS));
     for (name, settings) in [("default", EngineSettings::default()), ("fast", EngineSettings::fast())] {
         let build = || {
-            let head = HeadMotion::new(
-                &path,
-                HeadSpec {
-                    q0,
-                    speed: 1.0,
-                    integrator: HeadIntegrator::ClosedForm,
-                    t_min: 0.0,
-                    t_max: 400.0,
-                },
-            );
+            let head = HeadMotion::new(&path, HeadSpec::closed_form(q0, 1.0));
             EngineModel::new(&path, &dragon, head, settings, 0.0)
         };
         if let Err(e) = build() {

@@ -22,9 +22,7 @@
 //!
 //! Run with `cargo bench --bench scale`.
 
-use benchdragon::analytic::{
-    first_contact, min_separation, AnalyticModel, ContactOptions, HeadIntegrator, HeadMotion, HeadSpec,
-};
+use benchdragon::analytic::{first_contact, min_separation, AnalyticModel, ContactOptions, HeadMotion, HeadSpec};
 use benchdragon::chain::ChainState;
 use benchdragon::dragon::DragonSpec;
 use benchdragon::engine::{EngineModel, EngineSettings};
@@ -52,16 +50,7 @@ fn analytic(c: &mut Criterion) {
     sample.sample_size(20).measurement_time(Duration::from_secs(3));
     for &n in &SIZES {
         let d = dragon(n);
-        let head = HeadMotion::new(
-            &path,
-            HeadSpec {
-                q0,
-                speed: 1.0,
-                integrator: HeadIntegrator::ClosedForm,
-                t_min: 0.0,
-                t_max: 300.0,
-            },
-        );
+        let head = HeadMotion::new(&path, HeadSpec::closed_form(q0, 1.0));
         let model = AnalyticModel::new(&path, &d, head);
         let warm = model.state(100.0).expect("state at 100 s");
         let mut out = ChainState::default();
@@ -80,16 +69,7 @@ fn analytic(c: &mut Criterion) {
     broad.sample_size(10).measurement_time(Duration::from_secs(3));
     for &n in &SIZES {
         let d = dragon(n);
-        let head = HeadMotion::new(
-            &path,
-            HeadSpec {
-                q0,
-                speed: 1.0,
-                integrator: HeadIntegrator::ClosedForm,
-                t_min: 0.0,
-                t_max: 300.0,
-            },
-        );
+        let head = HeadMotion::new(&path, HeadSpec::closed_form(q0, 1.0));
         let model = AnalyticModel::new(&path, &d, head);
         let st = model.state(100.0).expect("state at 100 s");
         broad.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
@@ -104,16 +84,7 @@ fn analytic(c: &mut Criterion) {
         group.sample_size(10).measurement_time(Duration::from_secs(5));
         for &n in &SIZES {
             let d = dragon(n);
-            let head = HeadMotion::new(
-                &path,
-                HeadSpec {
-                    q0,
-                    speed: 1.0,
-                    integrator: HeadIntegrator::ClosedForm,
-                    t_min: 0.0,
-                    t_max: 300.0,
-                },
-            );
+            let head = HeadMotion::new(&path, HeadSpec::closed_form(q0, 1.0));
             let model = AnalyticModel::new(&path, &d, head);
             let opts = ContactOptions {
                 t_start: 0.0,
@@ -136,16 +107,7 @@ fn engine(c: &mut Criterion) {
     for n in [223, 2_000] {
         let d = dragon(n);
         let build = || {
-            let head = HeadMotion::new(
-                &path,
-                HeadSpec {
-                    q0,
-                    speed: 1.0,
-                    integrator: HeadIntegrator::ClosedForm,
-                    t_min: 0.0,
-                    t_max: 400.0,
-                },
-            );
+            let head = HeadMotion::new(&path, HeadSpec::closed_form(q0, 1.0));
             EngineModel::new(&path, &d, head, EngineSettings::default(), 0.0)
         };
         if let Err(e) = build() {

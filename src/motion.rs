@@ -57,6 +57,20 @@ pub struct HeadSpec {
     pub t_max: Second,
 }
 
+impl HeadSpec {
+    /// The head at native parameter `q0` at t = 0 moving at `speed` (m/s),
+    /// placed in closed form at any time (no RK4 grid, so no time span).
+    pub fn closed_form(q0: f64, speed: MeterPerSecond) -> Self {
+        Self {
+            q0,
+            speed,
+            integrator: HeadIntegrator::ClosedForm,
+            t_min: 0.0,
+            t_max: 0.0,
+        }
+    }
+}
+
 /// Head motion: at t = 0 the head is at arc length `s0` (m) and it moves
 /// forward at `speed` (m/s).
 #[derive(Clone, Debug)]

@@ -22,16 +22,7 @@ fn question_one_times() -> Vec<f64> {
 
 fn trajectory(path: &Spiral, dragon: &DragonSpec, times: &[f64]) -> Vec<ChainState> {
     let q0 = path.q_of_theta(32.0 * PI);
-    let head = HeadMotion::new(
-        path,
-        HeadSpec {
-            q0,
-            speed: 1.0,
-            integrator: HeadIntegrator::ClosedForm,
-            t_min: -1.0,
-            t_max: 301.0,
-        },
-    );
+    let head = HeadMotion::new(path, HeadSpec::closed_form(q0, 1.0));
     AnalyticModel::new(path, dragon, head).trajectory(times).unwrap()
 }
 
@@ -118,16 +109,7 @@ fn speeds_equal_central_differences_of_positions_in_time() {
 fn the_rk4_head_converges_to_the_closed_form_at_fourth_order() {
     let path = Spiral::coil_in(PITCH);
     let q0 = path.q_of_theta(32.0 * PI);
-    let exact = HeadMotion::new(
-        &path,
-        HeadSpec {
-            q0,
-            speed: 1.0,
-            integrator: HeadIntegrator::ClosedForm,
-            t_min: 0.0,
-            t_max: 420.0,
-        },
-    );
+    let exact = HeadMotion::new(&path, HeadSpec::closed_form(q0, 1.0));
     // Near the centre (t = 412 s, r ≈ 2.3 m) the error is well above round-off.
     let t = 412.0;
     let q_exact = exact.q_at(&path, t).unwrap();

@@ -9,7 +9,7 @@
 use benchdragon::analytic::AnalyticModel;
 use benchdragon::dragon::DragonSpec;
 use benchdragon::engine::{EngineModel, EngineSettings};
-use benchdragon::motion::{HeadIntegrator, HeadMotion, HeadSpec};
+use benchdragon::motion::{HeadMotion, HeadSpec};
 use benchdragon::path::{
     circle, double_spiral, figure_eight, serpentine, spline, start_for, CompositePath, FormationError, Path,
     SplineOptions,
@@ -258,16 +258,7 @@ fn the_default_start_puts_the_whole_dragon_on_the_formation() {
     let s0 = start_for(&c, dragon.spacings()).unwrap();
     let arc: f64 = dragon.spacings().iter().map(|l| 16.0 * (l / 16.0).asin()).sum();
     assert!((s0 - (c.s_range().0 + arc)).abs() < 1e-6);
-    let head = HeadMotion::new(
-        &c,
-        HeadSpec {
-            q0: c.q_of_s(s0),
-            speed: 1.0,
-            integrator: HeadIntegrator::ClosedForm,
-            t_min: 0.0,
-            t_max: 0.0,
-        },
-    );
+    let head = HeadMotion::new(&c, HeadSpec::closed_form(c.q_of_s(s0), 1.0));
     let st = AnalyticModel::new(&c, &dragon, head).state(0.0).unwrap();
     let tail = st.s[st.len() - 1] - c.s_range().0;
     assert!((0.0..1e-6).contains(&tail), "tail {tail} m past the start");
@@ -287,16 +278,7 @@ fn the_default_start_puts_the_whole_dragon_on_the_formation() {
 fn run_scene(path: &dyn Path, body: usize, span: (f64, f64)) -> (f64, f64, f64) {
     let dragon = DragonSpec::standard(3.41, 2.2, 2.2, body, 0.3, 0.275);
     let s0 = start_for(path, dragon.spacings()).unwrap();
-    let head = HeadMotion::new(
-        path,
-        HeadSpec {
-            q0: path.q_of_s(s0),
-            speed: 1.0,
-            integrator: HeadIntegrator::ClosedForm,
-            t_min: span.0,
-            t_max: span.1,
-        },
-    );
+    let head = HeadMotion::new(path, HeadSpec::closed_form(path.q_of_s(s0), 1.0));
     let steps = (span.1 - span.0).round() as usize;
     let times: Vec<f64> = (0..=steps).map(|k| span.0 + k as f64).collect();
     let analytic = AnalyticModel::new(path, &dragon, head.clone())

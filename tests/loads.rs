@@ -17,7 +17,7 @@
 //!
 //! Tolerances are a few times the errors measured (stated at each).
 
-use benchdragon::analytic::{loads_at, newton_euler, AnalyticModel, HeadIntegrator, HeadMotion, HeadSpec};
+use benchdragon::analytic::{loads_at, newton_euler, AnalyticModel, HeadMotion, HeadSpec};
 use benchdragon::chain::{board_twists, BoardAccel, CarrierLoads, ChainState, CurvatureSide};
 use benchdragon::dragon::DragonSpec;
 use benchdragon::path::{circle, Line, Path, Spiral};
@@ -31,16 +31,7 @@ fn q1_path() -> Spiral {
 
 fn q1_head(path: &Spiral) -> HeadMotion {
     let q0 = path.q_of_theta(32.0 * std::f64::consts::PI);
-    HeadMotion::new(
-        path,
-        HeadSpec {
-            q0,
-            speed: 1.0,
-            integrator: HeadIntegrator::ClosedForm,
-            t_min: 0.0,
-            t_max: 300.0,
-        },
-    )
+    HeadMotion::new(path, HeadSpec::closed_form(q0, 1.0))
 }
 
 fn cross(a: Vector2<f64>, b: Vector2<f64>) -> f64 {
@@ -268,16 +259,7 @@ fn forces_from_exact_accelerations_match_those_from_finite_differences_on_a_dens
 fn a_straight_line_at_constant_speed_needs_no_force() {
     let line = Line::from_direction(Point2::new(0.0, 0.0), Vector2::new(0.6, 0.8), 1_000.0).unwrap();
     let dragon = DragonSpec::standard(3.41, 2.2, 2.2, 20, 0.3, 0.275);
-    let head = HeadMotion::new(
-        &line,
-        HeadSpec {
-            q0: 500.0,
-            speed: 1.3,
-            integrator: HeadIntegrator::ClosedForm,
-            t_min: 0.0,
-            t_max: 10.0,
-        },
-    );
+    let head = HeadMotion::new(&line, HeadSpec::closed_form(500.0, 1.3));
     let model = AnalyticModel::new(&line, &dragon, head);
     for t in [0.0, 3.0, 10.0] {
         let st = model.state(t).unwrap();
@@ -295,16 +277,7 @@ fn a_circle_pulls_each_handle_to_the_centre_with_half_of_each_neighbouring_board
     let path = circle(radius, 3).unwrap();
     let dragon = DragonSpec::standard(3.41, 2.2, 1.8, 15, 0.3, 0.275).with_areal_density(21.0);
     let q0 = path.q_of_s(path.s_range().0 + 100.0);
-    let head = HeadMotion::new(
-        &path,
-        HeadSpec {
-            q0,
-            speed: v,
-            integrator: HeadIntegrator::ClosedForm,
-            t_min: 0.0,
-            t_max: 10.0,
-        },
-    );
+    let head = HeadMotion::new(&path, HeadSpec::closed_form(q0, v));
     let model = AnalyticModel::new(&path, &dragon, head);
     let masses: Vec<f64> = dragon.boards().iter().map(|b| b.mass()).collect();
     let mut worst = 0.0_f64;

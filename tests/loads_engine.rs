@@ -15,7 +15,7 @@
 //! With more than one substep rapier's stored impulses are not the step's
 //! force, so the engine refuses to report loads.
 
-use benchdragon::analytic::{loads_at, AnalyticModel, HeadIntegrator, HeadMotion, HeadSpec};
+use benchdragon::analytic::{loads_at, AnalyticModel, HeadMotion, HeadSpec};
 use benchdragon::dragon::DragonSpec;
 use benchdragon::engine::{EngineError, EngineModel, EngineSettings};
 use benchdragon::path::Spiral;
@@ -23,16 +23,7 @@ use benchdragon::path::Spiral;
 fn setup() -> (Spiral, DragonSpec, HeadMotion) {
     let path = Spiral::coil_in(0.55);
     let q0 = path.q_of_theta(32.0 * std::f64::consts::PI);
-    let head = HeadMotion::new(
-        &path,
-        HeadSpec {
-            q0,
-            speed: 1.0,
-            integrator: HeadIntegrator::ClosedForm,
-            t_min: 0.0,
-            t_max: 300.0,
-        },
-    );
+    let head = HeadMotion::new(&path, HeadSpec::closed_form(q0, 1.0));
     (path, DragonSpec::contest(), head)
 }
 

@@ -8,7 +8,7 @@
 //! symmetry applies, on question 4's turnaround, for dragons whose boards
 //! are not all alike, and on 64 random spirals, dragons and start times.
 
-use benchdragon::analytic::{first_contact, AnalyticModel, ContactOptions, HeadIntegrator, HeadMotion, HeadSpec};
+use benchdragon::analytic::{first_contact, AnalyticModel, ContactOptions, HeadMotion, HeadSpec};
 use benchdragon::dragon::{BoardSpec, DragonSpec};
 use benchdragon::path::{figure_eight, start_for, Path, Spiral, SpiralDirection};
 use benchdragon::run::head_motion;
@@ -52,16 +52,7 @@ fn the_symmetry_gives_the_contest_contact_and_those_at_other_pitches() {
         let path = Spiral::coil_in(pitch);
         let q0 = path.q_of_theta(32.0 * std::f64::consts::PI);
         let t_centre = path.arc_length_from_centre(32.0 * std::f64::consts::PI);
-        let head = HeadMotion::new(
-            &path,
-            HeadSpec {
-                q0,
-                speed: 1.0,
-                integrator: HeadIntegrator::ClosedForm,
-                t_min: 0.0,
-                t_max: t_centre,
-            },
-        );
+        let head = HeadMotion::new(&path, HeadSpec::closed_form(q0, 1.0));
         let model = AnalyticModel::new(&path, &dragon, head);
         let r = both(&model, 0.0, t_centre - 5.0);
         assert!(r[0].is_some(), "pitch {pitch}: a contact");
@@ -77,16 +68,7 @@ fn boards_meeting_where_a_figure_of_eight_crosses_itself_are_found_either_way() 
     let path = figure_eight(6.0, 6).unwrap();
     let dragon = DragonSpec::standard(3.41, 2.20, 2.20, 28, 0.30, 0.275);
     let s0 = start_for(&path, dragon.spacings()).unwrap();
-    let head = HeadMotion::new(
-        &path,
-        HeadSpec {
-            q0: path.q_of_s(s0),
-            speed: 1.0,
-            integrator: HeadIntegrator::ClosedForm,
-            t_min: 0.0,
-            t_max: 300.0,
-        },
-    );
+    let head = HeadMotion::new(&path, HeadSpec::closed_form(path.q_of_s(s0), 1.0));
     let model = AnalyticModel::new(&path, &dragon, head);
     let (mut at_start, mut later) = (0, 0);
     for k in 0..60 {
@@ -115,16 +97,7 @@ fn a_contact_between_tail_boards_inside_the_window_is_not_skipped() {
     let path = Spiral::new(0.55, SpiralDirection::Outward, 0.0, false);
     let dragon = DragonSpec::standard(2.2, 2.20, 2.20, 58, 0.41, 0.275);
     let q0 = path.q_of_theta(20.0 * std::f64::consts::PI);
-    let head = HeadMotion::new(
-        &path,
-        HeadSpec {
-            q0,
-            speed: 1.0,
-            integrator: HeadIntegrator::ClosedForm,
-            t_min: 0.0,
-            t_max: 100.0,
-        },
-    );
+    let head = HeadMotion::new(&path, HeadSpec::closed_form(q0, 1.0));
     let model = AnalyticModel::new(&path, &dragon, head);
     for t0 in [2.5, 2.75] {
         let r = both(&model, t0, t0 + 60.0);
@@ -155,16 +128,7 @@ fn dragons_with_unlike_boards_get_the_same_contact_either_way() {
     }
     let mixed = DragonSpec::new(boards);
     for (name, dragon) in [("long tail", &long_tail), ("mixed widths", &mixed)] {
-        let head = HeadMotion::new(
-            &path,
-            HeadSpec {
-                q0,
-                speed: 1.0,
-                integrator: HeadIntegrator::ClosedForm,
-                t_min: 0.0,
-                t_max: t_centre,
-            },
-        );
+        let head = HeadMotion::new(&path, HeadSpec::closed_form(q0, 1.0));
         let model = AnalyticModel::new(&path, dragon, head);
         let r = both(&model, 0.0, t_centre - 5.0);
         assert!(r[0].is_some(), "{name}: a contact");
@@ -210,7 +174,7 @@ proptest::proptest! {
         // Coiling in, stop 10 s before the centre.
         let t_end = if outward { t0 + 60.0 } else { (path.arc_length_from_centre(theta) - 10.0).min(t0 + 60.0) };
         proptest::prop_assume!(t_end > t0);
-        let head = HeadMotion::new(&path, HeadSpec { q0, speed: 1.0, integrator: HeadIntegrator::ClosedForm, t_min: 0.0, t_max: t_end });
+        let head = HeadMotion::new(&path, HeadSpec::closed_form(q0, 1.0));
         let model = AnalyticModel::new(&path, &dragon, head);
         // A dragon that does not fit behind its start is not this test's case.
         proptest::prop_assume!(model.state(t0).is_ok());

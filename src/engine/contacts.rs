@@ -154,7 +154,7 @@ mod test {
     use super::pair_distance;
     use crate::dragon::DragonSpec;
     use crate::engine::{EngineModel, EngineSettings};
-    use crate::motion::{HeadIntegrator, HeadMotion, HeadSpec};
+    use crate::motion::{HeadMotion, HeadSpec};
     use crate::path::Spiral;
     use rapier2d_f64::parry::query::distance;
 
@@ -165,16 +165,7 @@ mod test {
         let path = Spiral::coil_in(0.55);
         let dragon = DragonSpec::contest();
         let q0 = path.q_of_theta(32.0 * std::f64::consts::PI);
-        let head = HeadMotion::new(
-            &path,
-            HeadSpec {
-                q0,
-                speed: 1.0,
-                integrator: HeadIntegrator::ClosedForm,
-                t_min: 0.0,
-                t_max: 420.0,
-            },
-        );
+        let head = HeadMotion::new(&path, HeadSpec::closed_form(q0, 1.0));
         let mut model = EngineModel::new(&path, &dragon, head, EngineSettings::default(), 412.3).expect("engine");
         model.cw.world.integration_parameters.contact_recycling = false;
         model.cw.set_collisions(true);

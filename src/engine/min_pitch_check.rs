@@ -13,7 +13,7 @@
 use super::{EngineContact, EngineError, EngineModel, EngineSettings};
 use crate::cancel::CancelToken;
 use crate::dragon::DragonSpec;
-use crate::motion::{HeadIntegrator, HeadMotion, HeadSpec};
+use crate::motion::{HeadMotion, HeadSpec};
 use crate::path::{Path, Spiral};
 use crate::units::{Meter, MeterPerSecond, Radian, Second};
 
@@ -72,16 +72,7 @@ pub fn check_pitch_cancellable(
     let q0 = path.q_of_theta(start_theta);
     let q_circle = path.q_of_theta(circle_radius / path.b());
     let t_circle = (path.s_of_q(q_circle) - path.s_of_q(q0)) / speed;
-    let head = HeadMotion::new(
-        &path,
-        HeadSpec {
-            q0,
-            speed,
-            integrator: HeadIntegrator::ClosedForm,
-            t_min: 0.0,
-            t_max: t_circle,
-        },
-    );
+    let head = HeadMotion::new(&path, HeadSpec::closed_form(q0, speed));
     let t_start = (t_circle - lead).max(0.0);
     let mut model = EngineModel::new(&path, dragon, head, settings, t_start)?.with_cancel(cancel.clone());
     let contact = model.first_contact(t_circle)?;

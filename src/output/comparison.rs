@@ -1,11 +1,11 @@
 //! What `compare` writes: `comparison.csv`, `error.svg` and `summary.json`
 //! of a scene run by both models, and the line it prints.
 
-use super::figures::EngineMinPitchFigures;
+use super::figures::{maybe_boards_from_one, EngineMinPitchFigures};
 use super::{error_plot, FilesError, ImageFormat, OutputError};
 use crate::compare::{comparison_csv, Comparison, ErrorSite, LoadComparison};
 use crate::units::{Meter, MeterPerSecond, Second};
-use serde::{Serialize, Serializer};
+use serde::Serialize;
 
 /// The engine's sweeps as `compare` reports them.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
@@ -41,11 +41,6 @@ impl From<Option<&EngineMinPitchFigures>> for ComparePitchCheck {
             below: f.map(|f| f.below),
         }
     }
-}
-
-/// An optional board pair, written 1-based.
-fn maybe_boards_from_one<S: Serializer>(b: &Option<(usize, usize)>, s: S) -> Result<S::Ok, S::Error> {
-    b.map(|b| [b.0 + 1, b.1 + 1]).serialize(s)
 }
 
 /// The summary of a comparison (`summary.json` of `OUT/STEM-compare/`).

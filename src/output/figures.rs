@@ -15,7 +15,7 @@ fn boards_from_one<S: Serializer>(b: &(usize, usize), s: S) -> Result<S::Ok, S::
 }
 
 /// An optional board pair, written 1-based (`null` when absent).
-fn maybe_boards_from_one<S: Serializer>(b: &Option<(usize, usize)>, s: S) -> Result<S::Ok, S::Error> {
+pub(super) fn maybe_boards_from_one<S: Serializer>(b: &Option<(usize, usize)>, s: S) -> Result<S::Ok, S::Error> {
     b.map(|b| [b.0 + 1, b.1 + 1]).serialize(s)
 }
 

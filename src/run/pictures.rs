@@ -4,7 +4,7 @@
 //! question 5's passage at the answer's head speed.
 
 use super::errors::model_error;
-use crate::analytic::{AnalyticModel, HeadIntegrator, HeadMotion, HeadSpec};
+use crate::analytic::{AnalyticModel, HeadMotion, HeadSpec};
 use crate::output::{SCurveMarks, ShorteningPoint, SpeedRatios, StudyDragon, StudyPlot};
 use crate::path::{CompositePath, Path as _, Spiral};
 use crate::scene::{Scene, SceneError};
@@ -30,16 +30,7 @@ pub(super) fn min_pitch_plot(
     let spiral = Spiral::coil_in(r.min_pitch);
     let state = {
         let q0 = spiral.q_of_theta(options.start_theta);
-        let head = HeadMotion::new(
-            &spiral,
-            HeadSpec {
-                q0,
-                speed: 1.0,
-                integrator: HeadIntegrator::ClosedForm,
-                t_min: 0.0,
-                t_max: r.critical.end_time,
-            },
-        );
+        let head = HeadMotion::new(&spiral, HeadSpec::closed_form(q0, 1.0));
         let model = AnalyticModel::new(&spiral, &scene.dragon, head);
         model.state(r.critical.time).map_err(|e| model_error(scene, e))?
     };

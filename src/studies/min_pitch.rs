@@ -24,7 +24,7 @@
 
 use super::clearance::{window_clearance, ClearanceOptions};
 use super::StudyError;
-use crate::analytic::{AnalyticModel, HeadIntegrator, HeadMotion, HeadSpec, ModelError};
+use crate::analytic::{AnalyticModel, HeadMotion, HeadSpec, ModelError};
 use crate::chain::ChainState;
 use crate::dragon::DragonSpec;
 use crate::numeric::{brent, Tolerance};
@@ -129,16 +129,7 @@ pub fn coil_in_clearance(dragon: &DragonSpec, pitch: Meter, opts: &MinPitchOptio
     let end_time = sp.s_of_q(sp.q_of_theta(theta_end)) - s0;
     let theta_w = (theta_end + opts.window_turns * two_pi).min(opts.start_theta);
     let t_w = sp.s_of_q(sp.q_of_theta(theta_w)) - s0;
-    let head = HeadMotion::new(
-        &sp,
-        HeadSpec {
-            q0,
-            speed: 1.0,
-            integrator: HeadIntegrator::ClosedForm,
-            t_min: 0.0,
-            t_max: end_time,
-        },
-    );
+    let head = HeadMotion::new(&sp, HeadSpec::closed_form(q0, 1.0));
     let model = AnalyticModel::new(&sp, dragon, head);
     // Boards whose front handle can come within `outer_turns` of the head:
     // a handle's arc distance behind the head is at least the sum of the

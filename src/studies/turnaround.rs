@@ -15,7 +15,7 @@
 
 use super::clearance::{window_clearance, ClearanceOptions};
 use super::StudyError;
-use crate::analytic::{AnalyticModel, HeadIntegrator, HeadMotion, HeadSpec, ModelError};
+use crate::analytic::{AnalyticModel, HeadMotion, HeadSpec, ModelError};
 use crate::chain::ChainError;
 use crate::chain::ChainState;
 use crate::dragon::DragonSpec;
@@ -32,16 +32,7 @@ pub fn turnaround_model<'a>(
     speed: MeterPerSecond,
 ) -> AnalyticModel<'a> {
     let q0 = path.q_of_s(0.0);
-    let head = HeadMotion::new(
-        path,
-        HeadSpec {
-            q0,
-            speed,
-            integrator: HeadIntegrator::ClosedForm,
-            t_min: 0.0,
-            t_max: 0.0,
-        },
-    );
+    let head = HeadMotion::new(path, HeadSpec::closed_form(q0, speed));
     AnalyticModel::new(path, dragon, head)
 }
 
