@@ -29,12 +29,10 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-/// Debian's Chromium; `BENCHDRAGON_CHROMIUM` names another binary.
-const CHROMIUM: &str = "/usr/bin/chromium";
+#[path = "common/chromium.rs"]
+mod chromium;
+use chromium::{chromium_binary, chromium_present};
 
-fn chromium_binary() -> PathBuf {
-    std::env::var_os("BENCHDRAGON_CHROMIUM").map_or_else(|| PathBuf::from(CHROMIUM), PathBuf::from)
-}
 const WINDOW: (u32, u32) = (1000, 800);
 
 /// The folder that keeps this run's screenshots and pages.
@@ -56,23 +54,6 @@ fn note(line: &str) {
 /// `1`, as CI services and `.ci/run` do).
 fn in_ci() -> bool {
     std::env::var("CI").is_ok_and(|v| v.eq_ignore_ascii_case("true") || v == "1")
-}
-
-/// Whether Chromium is there to run the browser checks. Without it the
-/// checks are skipped with a line saying why, except in CI, where a check
-/// that cannot run is a failure.
-fn chromium_present() -> bool {
-    let bin = chromium_binary();
-    if bin.exists() {
-        return true;
-    }
-    let why = format!(
-        "chromium not found at {} (set BENCHDRAGON_CHROMIUM to another binary, or apt-get install chromium)",
-        bin.display()
-    );
-    assert!(!in_ci(), "CI=true and the browser checks cannot run: {why}");
-    note(&format!("SKIPPED: {why}"));
-    false
 }
 
 /// Runs headless Chromium on `url` with `extra` arguments and a fresh

@@ -23,7 +23,8 @@ mod serve_common;
 
 use benchdragon::serve::{ServeLimits, Server};
 use serde_json::Value;
-use serve_common::cdp::{chromium_present, Browser};
+use serve_common::cdp::Browser;
+use serve_common::chromium::chromium_present;
 use serve_common::{note, scene, start};
 use std::path::PathBuf;
 use std::time::Duration;

@@ -10,26 +10,7 @@ use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 use tungstenite::{Message, WebSocket};
 
-/// Debian's Chromium; `BENCHDRAGON_CHROMIUM` names another binary.
-pub fn chromium_binary() -> PathBuf {
-    std::env::var_os("BENCHDRAGON_CHROMIUM").map_or_else(|| PathBuf::from("/usr/bin/chromium"), PathBuf::from)
-}
-
-/// Whether Chromium is there; without it a check is skipped with a line
-/// saying why, except under `CI=true`, where that is a failure.
-pub fn chromium_present() -> bool {
-    let bin = chromium_binary();
-    if bin.exists() {
-        return true;
-    }
-    let why = format!(
-        "chromium not found at {} (set BENCHDRAGON_CHROMIUM, or apt-get install chromium)",
-        bin.display()
-    );
-    assert!(!super::in_ci(), "CI=true and the browser checks cannot run: {why}");
-    super::note(&format!("SKIPPED: {why}"));
-    false
-}
+use super::chromium::chromium_binary;
 
 /// A headless Chromium with one page.
 pub struct Browser {

@@ -5,6 +5,8 @@
 #![allow(dead_code, reason = "each test file uses the parts it needs")]
 
 pub mod cdp;
+#[path = "../common/chromium.rs"]
+pub mod chromium;
 
 use benchdragon::serve::{ServeLimits, ServeOptions, Server};
 use std::path::PathBuf;
