@@ -169,7 +169,7 @@ impl HeadMotion {
 
 /// One RK4 step of dq/dt = v / |dP/dq| from q over time h.
 fn rk4_step(path: &dyn Path, q: f64, h: Second, v: MeterPerSecond) -> f64 {
-    let f = |q: f64| v / path.sample(q).dp.norm();
+    let f = |q: f64| v / path.speed(q);
     let k1 = f(q);
     let k2 = f(q + 0.5 * h * k1);
     let k3 = f(q + 0.5 * h * k2);

@@ -372,6 +372,11 @@ impl Path for CompositePath {
         }
     }
 
+    fn speed(&self, q: f64) -> f64 {
+        let p = &self.pieces[self.piece_at_q(q)];
+        p.piece.path.speed(p.local_q(q)) / p.scale
+    }
+
     fn analytic_on(&self, q_lo: f64, q_hi: f64) -> bool {
         let (lo, hi) = (q_lo.min(q_hi), q_lo.max(q_hi));
         let j = self.piece_at_q(lo);

@@ -67,6 +67,13 @@ pub trait Path: Send + Sync + std::fmt::Debug {
     fn q_of_s(&self, s: Meter) -> f64;
     /// Point and derivatives at `q`.
     fn sample(&self, q: f64) -> PathSample;
+    /// |dP/dq| at `q`: the rate ds/dq (m per unit of `q`) that the head's
+    /// RK4 integrates. The default takes the norm of a full
+    /// [`Path::sample`]; a path with a closed form (the spiral's b·√(1+θ²))
+    /// overrides it, without the sines and second derivatives.
+    fn speed(&self, q: f64) -> f64 {
+        self.sample(q).dp.norm()
+    }
     /// An upper bound of |κ| (1/m) over the parameter interval `[q_lo, q_hi]`.
     fn curvature_bound(&self, q_lo: f64, q_hi: f64) -> PerMeter;
     /// Whether the path is one analytic piece on `[q_lo, q_hi]` (no joint

@@ -207,6 +207,14 @@ impl Path for Spiral {
         }
     }
 
+    /// |dP/dq| = b·√(1+θ²) in closed form (the frame is a rotation, or a
+    /// mirror then a rotation, so it keeps lengths): equal to the norm of
+    /// [`Path::sample`]'s `dp` to a few ulps, at a square root's cost.
+    fn speed(&self, q: f64) -> f64 {
+        let theta = self.theta_of_q(q);
+        self.b * (1.0 + theta * theta).sqrt()
+    }
+
     fn analytic_on(&self, _q_lo: f64, _q_hi: f64) -> bool {
         true
     }
@@ -264,6 +272,22 @@ mod tests {
         let cross = smp.point.x * smp.dp.y - smp.point.y * smp.dp.x;
         assert!(cross < 0.0);
         assert!((smp.curvature().abs() - sp.curvature_at_theta(20.0)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn closed_form_speed_equals_the_sampled_tangent_norm() {
+        // Both directions, mirrored and rotated, from the centre to far out.
+        for sp in [
+            Spiral::coil_in(0.55),
+            Spiral::new(1.7, SpiralDirection::Outward, 0.3, true),
+        ] {
+            for &th in &[0.0, 1e-3, 0.7, 10.0, 32.0 * std::f64::consts::PI, 1e4] {
+                let q = sp.q_of_theta(th);
+                let sampled = sp.sample(q).dp.norm();
+                // A few ulps: the two differ only in rounding.
+                assert!((sp.speed(q) - sampled).abs() <= 4.0 * f64::EPSILON * sampled);
+            }
+        }
     }
 
     #[test]
