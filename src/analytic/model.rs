@@ -1,6 +1,7 @@
 //! `AnalyticModel`: the chain at any instant, and trajectories over a grid
 //! of instants (solved in parallel chunks, each warm-started in time).
 
+use crate::cancel::CancelToken;
 use crate::chain::{handle_speeds, solve_chain, ChainError, ChainState};
 use crate::dragon::DragonSpec;
 use crate::motion::{HeadError, HeadMotion};
@@ -35,6 +36,14 @@ pub enum ModelError {
         /// Intervals certified.
         steps: usize,
     },
+    /// The model's [`CancelToken`] was cancelled: every state asked for
+    /// after that fails with this (the cancel point of every loop that
+    /// solves the chain through the model).
+    #[error("the run was cancelled at t = {t} s")]
+    Cancelled {
+        /// Time (s) of the state that was not solved.
+        t: Second,
+    },
 }
 
 /// Instants per warm-started run of [`AnalyticModel::trajectory`]: fixed,
@@ -53,6 +62,8 @@ pub struct AnalyticModel<'a> {
     pub head: HeadMotion,
     /// Accuracy of each handle's path parameter (default: [`Tolerance::default`]).
     pub tol: Tolerance,
+    /// Checked before every chain solve (default: a token nobody cancels).
+    pub cancel: CancelToken,
 }
 
 impl<'a> AnalyticModel<'a> {
@@ -63,7 +74,16 @@ impl<'a> AnalyticModel<'a> {
             dragon,
             head,
             tol: Tolerance::default(),
+            cancel: CancelToken::default(),
         }
+    }
+
+    /// The model stopping at its next chain solve once `token` is
+    /// cancelled, with [`ModelError::Cancelled`].
+    #[must_use]
+    pub fn with_cancel(mut self, token: CancelToken) -> Self {
+        self.cancel = token;
+        self
     }
 
     /// Positions and speeds of all handles at `t` (s), warm-started from
@@ -81,6 +101,9 @@ impl<'a> AnalyticModel<'a> {
         warm: Option<&ChainState>,
         out: &mut ChainState,
     ) -> Result<(), ModelError> {
+        if self.cancel.is_cancelled() {
+            return Err(ModelError::Cancelled { t });
+        }
         let q = self.head.q_at(self.path, t)?;
         let spacings = &self.dragon.spacings()[..boards];
         solve_chain(self.path, spacings, q, warm, self.tol, out).map_err(|source| ModelError::Chain { t, source })?;

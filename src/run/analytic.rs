@@ -7,6 +7,7 @@ use super::errors::{model_error, study_error};
 use super::report::{new_report, rows_at};
 use super::{head_motion, pictures, scurve_figures};
 use crate::analytic::{first_contact, AnalyticModel, ContactOptions};
+use crate::cancel::CancelToken;
 use crate::output::{
     scan_csv, ClearanceFigures, ContactReport, GridPeak, MaxHeadSpeedFigures, MinPitchFigures, Report, ScanRow,
     ShorteningFigures, StudyFigures, TurnaroundFigures,
@@ -21,7 +22,18 @@ use crate::units::Second;
 
 /// Runs `scene` with the analytic model.
 pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
+    run_analytic_cancellable(scene, &CancelToken::default())
+}
+
+/// Like [`run_analytic`], but stopping early with
+/// [`SceneError::Cancelled`] once `cancel` is cancelled: at the next chain
+/// solve of the run's own model (every instant of a table, of the start
+/// check, of the contact search and of the continuity check) and between
+/// the study and the checks. The studies that build their own models
+/// (minimum pitch, shortening, speed limit) are not stopped midway.
+pub fn run_analytic_cancellable(scene: &Scene, cancel: &CancelToken) -> Result<Report, SceneError> {
     let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head_motion(scene));
+    let model = model.with_cancel(cancel.clone());
     // The dragon must fit behind its start, clear of itself, before
     // anything else.
     let start = model.state(scene.times[0]).map_err(|e| model_error(scene, e))?;
@@ -41,6 +53,7 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
         Study::MaxHeadSpeed { options, path } => speed_limit(scene, &path.0, options, &mut report)?,
         Study::FirstContact { .. } => contact(scene, &model, &mut report)?,
     }
+    cancel_point(scene, cancel, &report)?;
     for st in report.states.iter().chain(report.contact.as_ref().map(|c| &c.state)) {
         check_chain(scene, st)?;
     }
@@ -48,7 +61,21 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
     if scene.outputs.loads {
         super::loads::analytic_loads(&model, &mut report);
     }
+    // A loop that treats a failed state as an answer must not pass a
+    // cancelled run off as finished.
+    cancel_point(scene, cancel, &report)?;
     Ok(report)
+}
+
+/// Stops a cancelled run between its phases, at the last time it reached.
+fn cancel_point(scene: &Scene, cancel: &CancelToken, report: &Report) -> Result<(), SceneError> {
+    if !cancel.is_cancelled() {
+        return Ok(());
+    }
+    Err(SceneError::Cancelled {
+        file: scene.file.clone(),
+        t: report.states.last().map_or(scene.times[0], |s| s.t),
+    })
 }
 
 /// Every sample, and the rows at the report times.

@@ -38,6 +38,10 @@ pub fn model_error(scene: &Scene, e: ModelError) -> SceneError {
         ),
 
         e @ ModelError::SearchStalled { .. } => scene.error("path", e),
+        ModelError::Cancelled { t } => SceneError::Cancelled {
+            file: scene.file.clone(),
+            t,
+        },
     }
 }
 

@@ -18,7 +18,7 @@ mod loads;
 mod pictures;
 mod report;
 
-pub use self::analytic::run_analytic;
+pub use self::analytic::{run_analytic, run_analytic_cancellable};
 pub use self::checks::{check_chain, check_continuous, check_start_clear, CHORD_TOLERANCE};
 pub use self::compare::{compare_runs, compare_scene, SceneComparison};
 pub use self::engine::{check_engine_cost, run_engine, run_engine_with_progress, EngineFigures};

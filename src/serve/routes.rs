@@ -24,7 +24,7 @@ use super::engine_stream::engine_response;
 use super::queue::RunQueue;
 use super::results_zip::results_zip;
 use super::server::ServeLimits;
-use crate::run::run_analytic;
+use crate::run::run_analytic_cancellable;
 use crate::scene::parse_scene;
 use axum::body::Body;
 use axum::extract::{Path, State};
@@ -179,9 +179,9 @@ async fn run_edit(State(s): State<Arc<AppState>>, headers: HeaderMap, body: Body
     let ticket = s.queue.begin(&client(&s, &headers), "edit");
     let bytes = s
         .queue
-        .run(ticket.token(), s.limits.analytic_budget, move |_| {
+        .run(ticket.token(), s.limits.analytic_budget, move |cancel| {
             let scene = parse_scene(&text, &file)?;
-            let report = run_analytic(&scene)?;
+            let report = run_analytic_cancellable(&scene, cancel)?;
             Ok(drawing_bytes(&scene, &report))
         })
         .await?;
@@ -213,9 +213,9 @@ async fn run_results(State(s): State<Arc<AppState>>, headers: HeaderMap, body: B
     let ticket = s.queue.begin(&client(&s, &headers), "results");
     let (stem, bytes) = s
         .queue
-        .run(ticket.token(), s.limits.analytic_budget, move |_| {
+        .run(ticket.token(), s.limits.analytic_budget, move |cancel| {
             let scene = parse_scene(&text, &file)?;
-            let report = run_analytic(&scene)?;
+            let report = run_analytic_cancellable(&scene, cancel)?;
             Ok((scene.stem.clone(), results_zip(&scene, &report)?))
         })
         .await?;
