@@ -349,7 +349,7 @@ pub fn first_contact(model: &AnalyticModel<'_>, opts: ContactOptions) -> Result<
         symmetry: ShiftSymmetry::new(model.dragon),
         // Shift symmetry: usable while every handle moves forward, from the
         // moment every board has reached where the board ahead of it started.
-        forward: opts.shift_symmetry && model.head.speed() > 0.0,
+        forward: opts.shift_symmetry && model.head.constant_speed().is_some_and(|v| v > 0.0),
         window_passed: false,
         steps: 0,
     };

@@ -99,16 +99,24 @@ pub fn carrier_loads(
     newton_euler(state, dragon, &boards, side)
 }
 
-/// The carriers' forces at `state` of `model` (whose head moves at constant
-/// speed): one record where the path is smooth under every handle, two
-/// (before, after) where a handle stands on a curvature jump.
+/// The carriers' forces at `state` of `model` (the head accelerating as
+/// its motion sets at `state.t`, zero at constant speed): one record where
+/// the path is smooth under every handle, two (before, after) where a
+/// handle stands on a curvature jump.
 pub fn loads_at(model: &AnalyticModel<'_>, state: &ChainState) -> Vec<CarrierLoads> {
+    let head_accel = model.head.accel_at(state.t);
     if curvature_jumps(model.path, state).is_empty() {
-        vec![carrier_loads(model.path, model.dragon, state, 0.0, CurvatureSide::At)]
+        vec![carrier_loads(
+            model.path,
+            model.dragon,
+            state,
+            head_accel,
+            CurvatureSide::At,
+        )]
     } else {
         [CurvatureSide::Before, CurvatureSide::After]
             .into_iter()
-            .map(|side| carrier_loads(model.path, model.dragon, state, 0.0, side))
+            .map(|side| carrier_loads(model.path, model.dragon, state, head_accel, side))
             .collect()
     }
 }

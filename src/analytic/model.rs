@@ -85,7 +85,7 @@ impl<'a> AnalyticModel<'a> {
         let spacings = &self.dragon.spacings()[..boards];
         solve_chain(self.path, spacings, q, warm, self.tol, out).map_err(|source| ModelError::Chain { t, source })?;
         out.t = t;
-        handle_speeds(out, self.head.speed());
+        handle_speeds(out, self.head.speed_at(t));
         Ok(())
     }
 

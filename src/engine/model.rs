@@ -71,7 +71,7 @@ impl<'a> EngineModel<'a> {
         solve_chain(path, dragon.spacings(), q_head, None, Tolerance::default(), &mut state)
             .map_err(|source| EngineError::InitialChain { t: t_start, source })?;
         state.t = t_start;
-        handle_speeds(&mut state, head.speed());
+        handle_speeds(&mut state, head.speed_at(t_start));
         Self::from_state(path, dragon, head, settings, &state)
     }
 

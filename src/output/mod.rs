@@ -11,6 +11,7 @@ mod dir;
 mod figures;
 mod file;
 mod files;
+mod head_profile;
 mod loads;
 mod plot;
 mod scan;
@@ -37,6 +38,7 @@ pub use self::figures::{
 };
 pub use self::file::{file_target, write_file_atomic};
 pub use self::files::{report_files, scene_files, FileOptions, FilesError};
+pub use self::head_profile::HeadProfileSummary;
 pub use self::loads::{loads_csv, loads_summary, loads_text, side_name};
 pub use self::plot::{
     clearance_plot, dragon_picture, error_plot, force_heatmap, force_picture, picture_handles, report_pictures,

@@ -43,6 +43,9 @@ fn figures(report: &Report) -> Map<String, Value> {
             m.extend(o);
         }
     }
+    if let Some(p) = &report.head_profile {
+        m.insert("head_profile".into(), json!(p));
+    }
     m
 }
 

@@ -67,4 +67,6 @@ pub struct Report {
     /// The carriers' forces at every sample (both sides at a curvature
     /// jump), when `outputs.loads` asked for them.
     pub loads: Vec<CarrierLoads>,
+    /// The head's speed profile, when it moved with one (`None`: constant speed).
+    pub head_profile: Option<super::HeadProfileSummary>,
 }

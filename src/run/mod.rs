@@ -27,7 +27,7 @@ pub use self::report::{new_report, rows_at};
 
 /// The scene's head motion over its time span (both models use it).
 pub fn head_motion(scene: &Scene) -> HeadMotion {
-    HeadMotion::new(
+    HeadMotion::with_profile(
         scene.path.as_ref(),
         HeadSpec {
             q0: scene.head_q0,
@@ -36,6 +36,7 @@ pub fn head_motion(scene: &Scene) -> HeadMotion {
             t_min: scene.times[0],
             t_max: scene.t_end,
         },
+        scene.head_profile.clone(),
     )
 }
 

@@ -21,6 +21,7 @@ pub fn new_report(scene: &Scene, model: &'static str) -> Report {
         study_plot: None,
         outputs: scene.outputs.clone(),
         loads: Vec::new(),
+        head_profile: scene.head_profile.as_deref().map(crate::output::HeadProfileSummary::of),
     }
 }
 

@@ -4,7 +4,7 @@
 
 use crate::dragon::DragonSpec;
 use crate::engine::EngineSettings;
-use crate::motion::HeadIntegrator;
+use crate::motion::{HeadIntegrator, SpeedProfile};
 use crate::output::OutputConfig;
 use crate::path::Path;
 use crate::path::{CompositePath, SCurve};
@@ -168,6 +168,9 @@ pub struct Scene {
     pub head_speed: MeterPerSecond,
     /// Head integrator.
     pub integrator: HeadIntegrator,
+    /// The head's speed profile (`head.profile`), or `None` for the
+    /// constant `head_speed`.
+    pub head_profile: Option<Arc<SpeedProfile>>,
     /// Sample times (s), ascending.
     pub times: Vec<Second>,
     /// End of the time span (s).

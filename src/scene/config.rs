@@ -270,6 +270,11 @@ pub struct HeadConfig {
     /// How the head's position in time is computed (default: `ClosedForm`).
     #[serde(default = "default_integrator")]
     pub integrator: HeadIntegrator,
+    /// The head's speed as a profile over arc length or time (default:
+    /// `None`, the constant `speed`). With a profile, `speed` must be left
+    /// out (README, "Variable head speed").
+    #[serde(default)]
+    pub profile: Option<super::head_profile::ProfileConfig>,
 }
 
 fn default_speed() -> f64 {

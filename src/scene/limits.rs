@@ -170,12 +170,17 @@ pub(crate) fn precision(
     t_start: Second,
     t_end: Second,
 ) -> Result<(), Problem> {
-    let (s_lo, s_hi) = path.s_range();
     let s0 = path.s_of_q(head_q0);
+    precision_at(path, dragon, [s0 + speed * t_start, s0 + speed * t_end])
+}
+
+/// [`precision`] for a head at arc lengths `heads` (m) at the start and
+/// the end of the time span (a head with a speed profile).
+pub(crate) fn precision_at(path: &dyn Path, dragon: &DragonSpec, heads: [Meter; 2]) -> Result<(), Problem> {
+    let (s_lo, s_hi) = path.s_range();
     let total: Meter = dragon.spacings().iter().sum();
     let l_min = dragon.spacings().iter().copied().fold(f64::INFINITY, f64::min);
     let limit = MAX_PATH_SCALE * l_min.max(1.0);
-    let heads = [s0 + speed * t_start, s0 + speed * t_end];
     let mut probes = heads.to_vec();
     probes.push(heads[0].min(heads[1]) - total);
     for s in probes {

@@ -23,6 +23,19 @@ pub fn locate_field(source: &str, dotted: &str) -> Option<usize> {
     line
 }
 
+/// Whether the field `dotted` (e.g. `"head.speed"`) is written in `source`.
+pub fn has_field(source: &str, dotted: &str) -> bool {
+    let keys = keys(source);
+    let mut from = 0;
+    for part in dotted.split('.') {
+        match keys.iter().skip(from).position(|(k, _)| k == part) {
+            Some(i) => from += i + 1,
+            None => return false,
+        }
+    }
+    true
+}
+
 /// Every `identifier :` key with its 1-based line, in order.
 fn keys(source: &str) -> Vec<(String, usize)> {
     let chars: Vec<char> = source.chars().collect();

@@ -4,6 +4,7 @@
 
 mod checked;
 mod config;
+mod head_profile;
 mod limits;
 mod load;
 mod locate;
@@ -15,6 +16,7 @@ pub use self::checked::{Scene, SceneError, Study, TurnaroundPath};
 pub use self::config::{
     DragonConfig, EngineConfig, EnginePreset, HeadConfig, HeadStart, PathConfig, SceneConfig, StudyConfig, TimeConfig,
 };
+pub use self::head_profile::{parse_profile_csv, read_profile_csv, ProfileConfig, ProfileCsvError, MAX_PROFILE_BYTES};
 pub use self::limits::{
     engine_steps, MAX_ENGINE_BOARD_STEPS, MAX_ENGINE_STEPS, MAX_PATH_SCALE, MAX_RK4_STEPS, MAX_SCENE_BYTES,
     MAX_SCURVE_SIZE, MAX_SWEEP_POINTS, MAX_XLSX_DECIMALS, MIN_ENTRY_RADIUS, XLSX_MAX_COLUMNS,

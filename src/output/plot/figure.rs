@@ -310,6 +310,7 @@ pub(crate) mod test_support {
             study_plot: None,
             outputs: OutputConfig::default(),
             loads: Vec::new(),
+            head_profile: None,
         }
     }
 

@@ -6,12 +6,13 @@
 
 mod dragon;
 mod engine;
+mod head;
 mod path;
 mod study;
 
 use super::checked::{invalid, turn_field, Scene, SceneError};
 use crate::dragon::DragonSpec;
-use crate::motion::HeadIntegrator;
+use crate::motion::{HeadIntegrator, HeadMotion, HeadSpec};
 use crate::output::OutputConfig;
 use crate::path::{self as formations, Path};
 use crate::path::{SCurve, TurnaroundError, TurnaroundSpec, MAX_RADIUS_RATIO};
@@ -90,8 +91,23 @@ impl Checker<'_> {
             self.num("head.integrator", h, h > 0.0, "the RK4 step must be > 0 s")?;
             self.limit(limits::rk4_steps(h, start, end))?;
         }
-        self.limit(limits::precision(path.as_ref(), &dragon, head_q0, speed, start, end))?;
+        let head_profile = self.head_profile(&c.head)?;
+        match &head_profile {
+            None => self.limit(limits::precision(path.as_ref(), &dragon, head_q0, speed, start, end))?,
+            Some(profile) => {
+                let head = HeadMotion::with_profile(
+                    path.as_ref(),
+                    HeadSpec::closed_form(head_q0, speed),
+                    Some(profile.clone()),
+                );
+                let heads = [head.s_at(start), head.s_at(end)];
+                self.limit(limits::precision_at(path.as_ref(), &dragon, heads))?;
+            }
+        }
         let study = self.study(&c, &dragon, scurve.as_ref(), turnaround.as_ref(), (start, end))?;
+        if head_profile.is_some() {
+            self.profile_study(&study)?;
+        }
         self.outputs(&c.outputs, times.len())?;
         let stem = FsPath::new(self.file)
             .file_stem()
@@ -107,6 +123,7 @@ impl Checker<'_> {
             head_q0,
             head_speed: speed,
             integrator: c.head.integrator,
+            head_profile,
             times,
             t_end: end,
             study,
