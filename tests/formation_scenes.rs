@@ -88,3 +88,10 @@ fn the_spline_runs_in_both_models() {
     // Measured 1.43e-4 m, 2.8e-3 m/s.
     check("formation_spline", 30.0, 5e-4, 1e-2);
 }
+
+#[test]
+fn the_speed_profile_scene_runs_in_both_models() {
+    // Measured 7.2e-5 m, 5.5e-4 m/s (8.2e-7 m at constant speed: the
+    // engine's error under an accelerating head, tests/head_profile.rs).
+    check("formation_speed_profile", 30.0, 2e-4, 2e-3);
+}
