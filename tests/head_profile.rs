@@ -350,7 +350,7 @@ fn bad_profiles_are_refused_naming_the_file_line_and_field() {
     let (e, stderr) = load_error(&csv_scene, &[("profile.csv", big.as_bytes())]);
     assert_eq!(
         invalid(&e).1,
-        Some(benchdragon::motion::MAX_PROFILE_POINTS as usize + 2),
+        Some(benchdragon::motion::MAX_PROFILE_POINTS + 2),
         "{stderr}"
     );
     // Too many bytes: refused before parsing.

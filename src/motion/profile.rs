@@ -285,7 +285,7 @@ impl SpeedProfile {
     /// bisection on the piece, to `Tolerance::default()` in x.
     pub fn inverse_primitive(&self, target: f64) -> f64 {
         let n = self.x.len();
-        if !(target >= 0.0) {
+        if target < 0.0 {
             return self.x[0] + target / self.weight(self.v[0]);
         }
         if target >= self.p[n - 1] {

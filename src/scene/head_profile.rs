@@ -60,8 +60,17 @@ pub enum ProfileCsvError {
     },
 }
 
-/// The points of a profile CSV file: (x, v) with the 1-based line of each.
-pub fn read_profile_csv(file: &Path, axis: ProfileAxis) -> Result<(Vec<(f64, f64)>, Vec<u64>), ProfileCsvError> {
+/// The rows of a profile CSV file.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ProfileRows {
+    /// The points (x, v).
+    pub points: Vec<(f64, f64)>,
+    /// The 1-based line of each point in the file.
+    pub lines: Vec<u64>,
+}
+
+/// The points of a profile CSV file, with the line of each.
+pub fn read_profile_csv(file: &Path, axis: ProfileAxis) -> Result<ProfileRows, ProfileCsvError> {
     let f = std::fs::File::open(file).map_err(ProfileCsvError::Io)?;
     if f.metadata().is_ok_and(|m| !m.is_file()) {
         return Err(ProfileCsvError::Io(std::io::Error::other("it is not a regular file")));
@@ -80,7 +89,7 @@ pub fn read_profile_csv(file: &Path, axis: ProfileAxis) -> Result<(Vec<(f64, f64
 }
 
 /// [`read_profile_csv`] on the file's bytes.
-pub fn parse_profile_csv(bytes: &[u8], axis: ProfileAxis) -> Result<(Vec<(f64, f64)>, Vec<u64>), ProfileCsvError> {
+pub fn parse_profile_csv(bytes: &[u8], axis: ProfileAxis) -> Result<ProfileRows, ProfileCsvError> {
     let mut reader = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(bytes);
     let at = |line: u64, message: String| ProfileCsvError::At { line, message };
     let headers = reader
@@ -122,7 +131,7 @@ pub fn parse_profile_csv(bytes: &[u8], axis: ProfileAxis) -> Result<(Vec<(f64, f
         points.push((cell(ix, axis.column())?, cell(iv, "head_speed")?));
         lines.push(line);
     }
-    Ok((points, lines))
+    Ok(ProfileRows { points, lines })
 }
 
 /// The 1-based line a csv error is on, if it says.
@@ -137,11 +146,11 @@ mod tests {
     #[test]
     fn columns_are_found_by_name_and_extra_ones_ignored() {
         let text = b"s,t,head_speed,binding_handle\n0,0,1.5,3\n10,6,2.0,4\n";
-        let (pts, lines) = parse_profile_csv(text, ProfileAxis::ArcLength).unwrap();
-        assert_eq!(pts, vec![(0.0, 1.5), (10.0, 2.0)]);
-        assert_eq!(lines, vec![2, 3]);
-        let (pts, _) = parse_profile_csv(text, ProfileAxis::Time).unwrap();
-        assert_eq!(pts, vec![(0.0, 1.5), (6.0, 2.0)]);
+        let rows = parse_profile_csv(text, ProfileAxis::ArcLength).unwrap();
+        assert_eq!(rows.points, vec![(0.0, 1.5), (10.0, 2.0)]);
+        assert_eq!(rows.lines, vec![2, 3]);
+        let rows = parse_profile_csv(text, ProfileAxis::Time).unwrap();
+        assert_eq!(rows.points, vec![(0.0, 1.5), (6.0, 2.0)]);
     }
 
     #[test]

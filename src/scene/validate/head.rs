@@ -41,12 +41,12 @@ impl Checker<'_> {
             } => {
                 let csv_path = FsPath::new(self.file).parent().unwrap_or(FsPath::new("")).join(file);
                 let shown = csv_path.display().to_string();
-                let (points, lines) = read_profile_csv(&csv_path, *over).map_err(|e| match e {
+                let rows = read_profile_csv(&csv_path, *over).map_err(|e| match e {
                     ProfileCsvError::Io(error) => self.err("head.profile.file", format!("{shown}: {error}")),
                     ProfileCsvError::At { line, message } => csv_error(&shown, Some(line), message),
                 })?;
-                SpeedProfile::new(*over, *interpolation, &points).map_err(|e| {
-                    let line = e.index().and_then(|i| lines.get(i).copied());
+                SpeedProfile::new(*over, *interpolation, &rows.points).map_err(|e| {
+                    let line = e.index().and_then(|i| rows.lines.get(i).copied());
                     let message = match (&e, line) {
                         (ProfileError::Empty, _) => {
                             "no rows after the header: a profile needs at least one".to_string()
