@@ -353,6 +353,13 @@ fn bad_profiles_are_refused_naming_the_file_line_and_field() {
         Some(benchdragon::motion::MAX_PROFILE_POINTS + 2),
         "{stderr}"
     );
+    // Outside the scene's folder, or not a CSV file.
+    for name in ["../profile.csv", "/etc/passwd", "profile.txt"] {
+        let text = csv_scene.replace("profile.csv", name);
+        let (e, stderr) = load_error(&text, &[]);
+        assert_eq!(invalid(&e).2, "head.profile.file", "{stderr}");
+        assert!(stderr.contains("relative to the scene's folder"), "{stderr}");
+    }
     // Too many bytes: refused before parsing.
     let huge = vec![b' '; benchdragon::scene::MAX_PROFILE_BYTES as usize + 1];
     let (e, stderr) = load_error(&csv_scene, &[("profile.csv", &huge)]);

@@ -39,6 +39,7 @@ impl Checker<'_> {
                 over,
                 interpolation,
             } => {
+                self.csv_name(file)?;
                 let csv_path = FsPath::new(self.file).parent().unwrap_or(FsPath::new("")).join(file);
                 let shown = csv_path.display().to_string();
                 let rows = read_profile_csv(&csv_path, *over).map_err(|e| match e {
@@ -58,6 +59,26 @@ impl Checker<'_> {
             }
         };
         Ok(Some(Arc::new(profile)))
+    }
+
+    /// A profile CSV is named by a relative path ending in `.csv` that
+    /// stays in the scene's folder or below it (no `..`): a scene, which
+    /// may come from elsewhere (`serve`), reads no other files.
+    fn csv_name(&self, file: &str) -> Result<(), SceneError> {
+        let name = FsPath::new(file);
+        let inside = name
+            .components()
+            .all(|c| matches!(c, std::path::Component::Normal(_) | std::path::Component::CurDir));
+        if !inside || !file.ends_with(".csv") || file.is_empty() {
+            return Err(self.err(
+                "head.profile.file",
+                format!(
+                    "{file:?}: the profile must be a .csv file named relative to the scene's folder, \
+                     without `..` (e.g. \"profile.csv\")"
+                ),
+            ));
+        }
+        Ok(())
     }
 
     /// Only studies that place the head by [`crate::motion::HeadMotion`]
