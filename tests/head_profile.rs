@@ -392,3 +392,26 @@ fn a_profile_csv_beside_the_scene_is_read_by_header_name() {
     let last = report.states.last().unwrap();
     assert!(last.speed[0] > 1.0 && last.speed[0] <= 1.5);
 }
+
+#[test]
+fn a_contact_study_with_a_constant_profile_finds_question_twos_contact() {
+    // Without the shift symmetry (a profile turns it off) the contact search
+    // certifies every interval itself, and finds the same instant.
+    let p = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/q2_collision.ron");
+    let text = std::fs::read_to_string(p).unwrap();
+    let plain_line = "head: (speed: 1.0, start: Turn(16.0), integrator: ClosedForm),";
+    assert!(text.contains(plain_line));
+    let profiled = text.replace(
+        plain_line,
+        "head: (start: Turn(16.0), profile: Some(Points(over: Time, points: [(0.0, 1.0)]))),",
+    );
+    let time = |text: &str| {
+        let scene = parse_scene(text, "q2.ron").unwrap();
+        let c = run_analytic(&scene).unwrap().contact.unwrap();
+        (c.time, c.boards)
+    };
+    let (a, b) = (time(&text), time(&profiled));
+    println!("contact: constant {:.10} s, profile {:.10} s", a.0, b.0);
+    assert_eq!(a.1, b.1);
+    assert!((a.0 - b.0).abs() < 1e-9, "{a:?} vs {b:?}");
+}

@@ -22,7 +22,8 @@
 //!   v stays between its end values, so speeds > 0 at the points keep
 //!   v > 0 everywhere. Over time P is the exact quartic; over arc length
 //!   ∫ ds / v is adaptive 5-point Gauss–Legendre quadrature (relative
-//!   accuracy 1e-15), inverted by safeguarded Newton
+//!   accuracy 1e-13, at most 2^12 intervals a piece), inverted by
+//!   safeguarded Newton
 //!   ([`crate::numeric::newton_bracketed`]).
 //!
 //! Outside its points the profile holds its end values: v(x) = v(x₀) before
@@ -133,8 +134,14 @@ pub struct SpeedProfile {
     p: Vec<f64>,
 }
 
-/// Relative accuracy of the quadrature of 1/v on a cubic piece.
-const QUADRATURE_REL: f64 = 1e-15;
+/// Relative accuracy of the quadrature of 1/v on a cubic piece: a few
+/// hundred ulps, which round-off cannot keep the halves from agreeing to.
+const QUADRATURE_REL: f64 = 1e-13;
+
+/// Most halvings of a cubic piece's quadrature: at most 2^12 intervals of
+/// 5 points each for a piece, whatever the speeds (a monotone cubic's 1/v
+/// needs 1–3 halvings unless its speeds differ by orders of magnitude).
+const QUADRATURE_DEPTH: u32 = 12;
 
 impl SpeedProfile {
     /// The profile through `points` (x, v) over `axis`, checked: at most
@@ -240,7 +247,7 @@ impl SpeedProfile {
             }
             (ProfileAxis::ArcLength, Interpolation::Cubic) => {
                 let f = |d: f64| 1.0 / self.piece_speed(i, d).0;
-                adaptive_gauss_legendre(&f, 0.0, d, 40)
+                adaptive_gauss_legendre(&f, 0.0, d, QUADRATURE_DEPTH)
             }
         }
     }
