@@ -60,7 +60,7 @@ pub fn drawing_bytes(scene: &Scene, report: &Report) -> Vec<u8> {
             )
         },
     );
-    let (ratio, fastest) = speed_ratios(&frames, handles, scene.head_speed);
+    let (ratio, fastest) = speed_ratios(&frames, handles);
     let boards: Vec<[f64; 3]> = scene
         .dragon
         .boards()
@@ -98,14 +98,18 @@ fn smallest_clearance(scene: &Scene, frames: &[&ChainState]) -> Option<PairGap> 
         .min_by(|a, b| a.gap.total_cmp(&b.gap).then(a.t.total_cmp(&b.t)))
 }
 
-/// Each handle's largest speed over the frames ÷ the head's speed, and the
-/// fastest handle: (handle, speed (m/s), time (s)).
-fn speed_ratios(frames: &[&ChainState], handles: usize, head_speed: f64) -> (Vec<f64>, Option<(usize, f64, f64)>) {
+/// Each handle's largest ratio of its speed to the head's in the same frame
+/// (the head's speed varies with a speed profile), and the fastest handle:
+/// (handle, speed (m/s), time (s)).
+fn speed_ratios(frames: &[&ChainState], handles: usize) -> (Vec<f64>, Option<(usize, f64, f64)>) {
     let mut ratio = vec![0.0f64; handles];
     let mut fastest: Option<(usize, f64, f64)> = None;
     for f in frames {
+        let head_speed = f.speed.first().map_or(0.0, |v| v.abs());
         for (h, &v) in f.speed.iter().enumerate() {
-            ratio[h] = ratio[h].max(v.abs() / head_speed);
+            if head_speed > 0.0 {
+                ratio[h] = ratio[h].max(v.abs() / head_speed);
+            }
             if fastest.is_none_or(|(_, best, _)| v.abs() > best) {
                 fastest = Some((h, v.abs(), f.t));
             }
