@@ -1,17 +1,18 @@
 //! The engine's carrier forces (rapier's joint impulses and momentum, see
 //! `src/engine/loads.rs`) against the analytic inverse dynamics.
 //!
-//! Contract, question 1, t = 1..30 s, one substep: at 240 Hz the drive force
-//! is within 0.2 N of the analytic one (measured 8.8e-2 N; its peak there
-//! is 0.90 N) and every rail force within 0.05 N (measured 2.2e-2 N; peak
-//! 1.48 N). The difference does not fall with the step: measured drive /
-//! rail differences 2.3 / 0.60 N at 120 Hz (a start-up transient in the
-//! first 2 s), 0.088 / 0.022 N at 240 Hz, 0.17 / 0.043 N at 480 Hz and
-//! 0.26 / 0.066 N at 960 Hz; more Gauss–Seidel sweeps made it larger
-//! (240 Hz with 8 / 32 sweeps: 0.42 / 2.3 N). It is the solver's ringing
-//! and position correction, which the boards' motion hardly shows (the
-//! handles stay within microns of the analytic ones) but the forces, being
-//! second derivatives, do. A mean over ±0.25 s changed it by 15 %.
+//! Contract, question 1, one substep, the error control's sweeps:
+//! - a single step's force differs from the analytic one by the solver's
+//!   ringing, whose amplitude does not fall with the step (measured at
+//!   240 / 960 Hz over 30 s: drive 0.088 / 0.26 N, rail 0.022 / 0.065 N;
+//!   the analytic peaks there are 0.90 N and 1.48 N);
+//! - through the triangular window of half-width 4·N steps
+//!   (`EngineModel::ringing_period`) the difference falls about as the step:
+//!   measured here at 240 / 480 / 960 Hz over the samples whose window
+//!   lies inside t = 0..30 s (drive, largest rail force), see
+//!   `MEASURED_WINDOWED`; the bounds are three times those, and 960 Hz must
+//!   be at least twice as close as 240 Hz.
+//!
 //! With more than one substep rapier's stored impulses are not the step's
 //! force, so the engine refuses to report loads.
 
@@ -27,30 +28,69 @@ fn setup() -> (Spiral, DragonSpec, HeadMotion) {
     (path, DragonSpec::contest(), head)
 }
 
-#[test]
-fn engine_forces_stay_within_the_measured_bound_of_the_analytic_ones_on_question_one() {
+/// Largest drive and rail force differences (N) between the engine at
+/// `step_hz` × 1 substep and the analytic model, at the whole seconds of
+/// 1..=30 s whose window of half-width `half_width` (s) lies inside the run
+/// (all of them for 0).
+fn differences(step_hz: f64, half_width: Option<f64>) -> (f64, f64) {
     let (path, dragon, head) = setup();
     let model = AnalyticModel::new(&path, &dragon, head.clone());
     let settings = EngineSettings {
-        step_hz: 240.0,
+        step_hz,
         substeps: 1,
         ..EngineSettings::default()
     };
     let mut engine = EngineModel::new(&path, &dragon, head, settings, 0.0).unwrap();
+    let h = half_width.unwrap_or_else(|| engine.ringing_period());
     let times: Vec<f64> = (0..=30).map(f64::from).collect();
-    let (states, loads) = engine.run_with_loads(&times, 0.0).unwrap();
+    let (states, loads) = engine.run_with_loads(&times, h).unwrap();
     assert_eq!(states.len(), 31);
-    assert_eq!(loads.len(), 30, "no record before the first step");
     let (mut drive, mut rail) = (0.0_f64, 0.0_f64);
-    for l in &loads {
+    let inside: Vec<_> = loads.iter().filter(|l| l.t >= h && l.t <= 30.0 - h).collect();
+    assert!(inside.len() >= 20, "{} samples inside the run", inside.len());
+    for l in inside {
         let a = &loads_at(&model, &model.state(l.t).unwrap())[0];
         drive = drive.max((a.force[0] - l.force[0]).norm());
         for i in 1..a.force.len() {
             rail = rail.max((a.force[i] - l.force[i]).norm());
         }
     }
-    eprintln!("engine vs analytic, 240 Hz x 1 substep: drive {drive:.3e} N, rail {rail:.3e} N");
+    eprintln!("engine vs analytic, {step_hz} Hz, half-width {h:.3} s: drive {drive:.3e} N, rail {rail:.3e} N");
+    (drive, rail)
+}
+
+/// Measured (drive, rail) differences (N) through the window at 240, 480
+/// and 960 Hz.
+const MEASURED_WINDOWED: [(f64, f64, f64); 3] = [
+    (240.0, 4.62e-2, 1.21e-2),
+    (480.0, 2.93e-2, 7.46e-3),
+    (960.0, 1.17e-2, 3.06e-3),
+];
+
+#[test]
+fn a_single_steps_force_carries_the_solvers_ringing() {
+    let (drive, rail) = differences(240.0, Some(0.0));
+    // Measured 8.8e-2 N and 2.2e-2 N: the ringing's amplitude, not a
+    // discretisation error.
     assert!(drive < 0.2 && rail < 0.05, "drive {drive} N, rail {rail} N");
+}
+
+#[test]
+fn through_the_ringing_window_the_engine_forces_approach_the_analytic_ones_as_the_step_shrinks() {
+    let mut found = Vec::new();
+    for &(hz, drive_measured, rail_measured) in &MEASURED_WINDOWED {
+        let (drive, rail) = differences(hz, None);
+        assert!(
+            drive < 3.0 * drive_measured && rail < 3.0 * rail_measured,
+            "{hz} Hz: drive {drive} N (measured {drive_measured}), rail {rail} N (measured {rail_measured})"
+        );
+        found.push((drive, rail));
+    }
+    let (coarse, fine) = (found[0], found[2]);
+    assert!(
+        fine.0 < 0.5 * coarse.0 && fine.1 < 0.5 * coarse.1,
+        "240 Hz {coarse:?}, 960 Hz {fine:?}"
+    );
 }
 
 #[test]

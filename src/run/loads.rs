@@ -37,15 +37,20 @@ pub(super) fn check_engine_loads(scene: &Scene) -> Result<(), SceneError> {
 }
 
 /// Fills `report.loads` from a fresh engine run over the report's sample
-/// times (one substep: [`check_engine_loads`]), stopping when `cancel` is
-/// cancelled.
+/// times (one substep: [`check_engine_loads`]), each force the mean over a
+/// triangular window of half-width [`EngineModel::ringing_period`] (4·N
+/// steps), stopping when `cancel` is cancelled.
 pub(super) fn engine_loads(scene: &Scene, cancel: &CancelToken, report: &mut Report) -> Result<(), SceneError> {
     let times: Vec<f64> = report.states.iter().map(|s| s.t).collect();
     let t0 = times.first().copied().unwrap_or(scene.times[0]);
     let mut engine = EngineModel::new(scene.path.as_ref(), &scene.dragon, head_motion(scene), scene.engine, t0)
         .map_err(|e| engine_error(scene, e))?
         .with_cancel(cancel.clone());
-    let (_, loads) = engine.run_with_loads(&times, 0.0).map_err(|e| engine_error(scene, e))?;
+    // Through the window that cancels the solver's ringing (`src/engine/loads.rs`).
+    let half_width = engine.ringing_period();
+    let (_, loads) = engine
+        .run_with_loads(&times, half_width)
+        .map_err(|e| engine_error(scene, e))?;
     report.loads = loads;
     Ok(())
 }
