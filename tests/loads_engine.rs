@@ -45,6 +45,9 @@ fn differences(step_hz: f64, half_width: Option<f64>) -> (f64, f64) {
     let times: Vec<f64> = (0..=30).map(f64::from).collect();
     let (states, loads) = engine.run_with_loads(&times, h).unwrap();
     assert_eq!(states.len(), 31);
+    // Windows of overlapping samples each get a record; with h = 0 the
+    // start has none (no step ends there).
+    assert_eq!(loads.len(), if h > 0.0 { 31 } else { 30 });
     let (mut drive, mut rail) = (0.0_f64, 0.0_f64);
     let inside: Vec<_> = loads.iter().filter(|l| l.t >= h && l.t <= 30.0 - h).collect();
     assert!(inside.len() >= 20, "{} samples inside the run", inside.len());
