@@ -13,6 +13,10 @@
 //!   `MEASURED_WINDOWED`; the bounds are three times those, and 960 Hz must
 //!   be at least twice as close as 240 Hz.
 //!
+//! On the turnaround (480 Hz) the engine's window means follow the
+//! analytic forces averaged over the same window within 3.1 % of the
+//! largest force, up the rise to the near-divergence at t = 12.86 s.
+//!
 //! With more than one substep rapier's stored impulses are not the step's
 //! force, so the engine refuses to report loads.
 
@@ -132,4 +136,81 @@ fn the_load_comparison_finds_the_largest_differences_and_skips_unmatched_instant
     assert_eq!(c.max_rail, (0.25, 2, 1.0));
     assert_eq!((c.peak_drive, c.peak_rail), (5.0, 2.0));
     assert!(c.csv().starts_with("t,drive_error,rail_error,rail_handle\n1,0.5"));
+}
+
+/// The analytic forces at `t` (s) averaged as the engine averages its own:
+/// the triangle of half-width `h` (s), each handle's force in the frame of
+/// the board carrying it, turned back with that board at `t` (midpoint rule
+/// on `m` points).
+fn analytic_window_mean(model: &AnalyticModel<'_>, t: f64, h: f64, m: usize) -> Vec<nalgebra::Vector2<f64>> {
+    use nalgebra::{Rotation2, Vector2};
+    let angles = |st: &benchdragon::chain::ChainState| -> Vec<f64> {
+        (0..st.position.len())
+            .map(|i| {
+                let k = i.saturating_sub(1);
+                let d = st.position[k] - st.position[k + 1];
+                d.y.atan2(d.x)
+            })
+            .collect()
+    };
+    let mut acc: Vec<Vector2<f64>> = Vec::new();
+    let mut weight = 0.0;
+    for j in 0..m {
+        let tau = t - h + (j as f64 + 0.5) * 2.0 * h / m as f64;
+        let w = 1.0 - (tau - t).abs() / h;
+        let st = model.state(tau).unwrap();
+        let loads = loads_at(model, &st);
+        let l = loads.last().unwrap();
+        acc.resize(l.force.len(), Vector2::zeros());
+        for ((a, f), an) in acc.iter_mut().zip(&l.force).zip(angles(&st)) {
+            *a += Rotation2::new(-an) * f * w;
+        }
+        weight += w;
+    }
+    let st = model.state(t).unwrap();
+    acc.iter()
+        .zip(angles(&st))
+        .map(|(a, an)| Rotation2::new(an) * (a / weight))
+        .collect()
+}
+
+#[test]
+fn on_the_turnaround_the_engines_window_means_follow_the_analytic_ones_up_the_near_divergence() {
+    use benchdragon::run::head_motion;
+    use benchdragon::scene::load_scene;
+    let scene = load_scene(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/loads_q4.ron"
+    )))
+    .unwrap();
+    let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head_motion(&scene));
+    // The scene's 480 Hz x 1 substep, started on the analytic chain at
+    // t = 8 s, run to 14 s: the windows (h = 1.86 s) of t = 10, 11 and 12 s
+    // lie inside, the last reaching past the 21 kN peak at t = 12.863 s.
+    let mut engine = EngineModel::new(
+        scene.path.as_ref(),
+        &scene.dragon,
+        head_motion(&scene),
+        scene.engine,
+        8.0,
+    )
+    .unwrap();
+    let h = engine.ringing_period();
+    let (_, loads) = engine.run_with_loads(&[10.0, 11.0, 12.0, 14.0], h).unwrap();
+    let mut worst = 0.0_f64;
+    for l in loads.iter().filter(|l| l.t <= 12.0) {
+        let a = analytic_window_mean(&model, l.t, h, 2000);
+        let scale = a.iter().map(|f| f.norm()).fold(0.0, f64::max);
+        let diff = a.iter().zip(&l.force).map(|(a, e)| (a - e).norm()).fold(0.0, f64::max);
+        eprintln!(
+            "t = {} s: drive {:.1} N (analytic window mean {:.1} N), largest difference {diff:.1} N of {scale:.1} N",
+            l.t,
+            l.force[0].norm(),
+            a[0].norm()
+        );
+        worst = worst.max(diff / scale);
+    }
+    // Measured 3.1e-2 (t = 12 s; 5.6e-3 at 10 s, 1.9e-2 at 11 s); at 960 Hz
+    // (h = 0.93 s) 2.5e-2, 1.5e-3 and 3.7e-4.
+    assert!(worst < 0.1, "relative difference {worst}");
 }
