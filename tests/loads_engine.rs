@@ -1,17 +1,22 @@
 //! The engine's carrier forces (rapier's joint impulses and momentum, see
 //! `src/engine/loads.rs`) against the analytic inverse dynamics.
 //!
-//! Contract, question 1, t = 1..30 s, one substep: at 240 Hz the drive force
-//! is within 0.2 N of the analytic one (measured 8.8e-2 N; its peak there
-//! is 0.90 N) and every rail force within 0.05 N (measured 2.2e-2 N; peak
-//! 1.48 N). The difference does not fall with the step: measured drive /
-//! rail differences 2.3 / 0.60 N at 120 Hz (a start-up transient in the
-//! first 2 s), 0.088 / 0.022 N at 240 Hz, 0.17 / 0.043 N at 480 Hz and
-//! 0.26 / 0.066 N at 960 Hz; more Gauss–Seidel sweeps made it larger
-//! (240 Hz with 8 / 32 sweeps: 0.42 / 2.3 N). It is the solver's ringing
-//! and position correction, which the boards' motion hardly shows (the
-//! handles stay within microns of the analytic ones) but the forces, being
-//! second derivatives, do. A mean over ±0.25 s changed it by 15 %.
+//! Contract, question 1, one substep, the error control's sweeps:
+//! - a single step's force differs from the analytic one by the solver's
+//!   ringing, whose amplitude does not fall with the step (measured at
+//!   240 / 960 Hz over 30 s: drive 0.088 / 0.26 N, rail 0.022 / 0.065 N;
+//!   the analytic peaks there are 0.90 N and 1.48 N);
+//! - through the triangular window of half-width 4·N steps
+//!   (`EngineModel::ringing_period`) the difference falls about as the step:
+//!   measured here at 240 / 480 / 960 Hz over the samples whose window
+//!   lies inside t = 0..30 s (drive, largest rail force), see
+//!   `MEASURED_WINDOWED`; the bounds are three times those, and 960 Hz must
+//!   be at least twice as close as 240 Hz.
+//!
+//! On the turnaround (480 Hz) the engine's window means follow the
+//! analytic forces averaged over the same window within 3.1 % of the
+//! largest force, up the rise to the near-divergence at t = 12.86 s.
+//!
 //! With more than one substep rapier's stored impulses are not the step's
 //! force, so the engine refuses to report loads.
 
@@ -27,30 +32,72 @@ fn setup() -> (Spiral, DragonSpec, HeadMotion) {
     (path, DragonSpec::contest(), head)
 }
 
-#[test]
-fn engine_forces_stay_within_the_measured_bound_of_the_analytic_ones_on_question_one() {
+/// Largest drive and rail force differences (N) between the engine at
+/// `step_hz` × 1 substep and the analytic model, at the whole seconds of
+/// 1..=30 s whose window of half-width `half_width` (s) lies inside the run
+/// (all of them for 0).
+fn differences(step_hz: f64, half_width: Option<f64>) -> (f64, f64) {
     let (path, dragon, head) = setup();
     let model = AnalyticModel::new(&path, &dragon, head.clone());
     let settings = EngineSettings {
-        step_hz: 240.0,
+        step_hz,
         substeps: 1,
         ..EngineSettings::default()
     };
     let mut engine = EngineModel::new(&path, &dragon, head, settings, 0.0).unwrap();
+    let h = half_width.unwrap_or_else(|| engine.ringing_period());
     let times: Vec<f64> = (0..=30).map(f64::from).collect();
-    let (states, loads) = engine.run_with_loads(&times, 0.0).unwrap();
+    let (states, loads) = engine.run_with_loads(&times, h).unwrap();
     assert_eq!(states.len(), 31);
-    assert_eq!(loads.len(), 30, "no record before the first step");
+    // Windows of overlapping samples each get a record; with h = 0 the
+    // start has none (no step ends there).
+    assert_eq!(loads.len(), if h > 0.0 { 31 } else { 30 });
     let (mut drive, mut rail) = (0.0_f64, 0.0_f64);
-    for l in &loads {
+    let inside: Vec<_> = loads.iter().filter(|l| l.t >= h && l.t <= 30.0 - h).collect();
+    assert!(inside.len() >= 20, "{} samples inside the run", inside.len());
+    for l in inside {
         let a = &loads_at(&model, &model.state(l.t).unwrap())[0];
         drive = drive.max((a.force[0] - l.force[0]).norm());
         for i in 1..a.force.len() {
             rail = rail.max((a.force[i] - l.force[i]).norm());
         }
     }
-    eprintln!("engine vs analytic, 240 Hz x 1 substep: drive {drive:.3e} N, rail {rail:.3e} N");
+    eprintln!("engine vs analytic, {step_hz} Hz, half-width {h:.3} s: drive {drive:.3e} N, rail {rail:.3e} N");
+    (drive, rail)
+}
+
+/// Measured (drive, rail) differences (N) through the window at 240, 480
+/// and 960 Hz.
+const MEASURED_WINDOWED: [(f64, f64, f64); 3] = [
+    (240.0, 4.62e-2, 1.21e-2),
+    (480.0, 2.93e-2, 7.46e-3),
+    (960.0, 1.17e-2, 3.06e-3),
+];
+
+#[test]
+fn a_single_steps_force_carries_the_solvers_ringing() {
+    let (drive, rail) = differences(240.0, Some(0.0));
+    // Measured 8.8e-2 N and 2.2e-2 N: the ringing's amplitude, not a
+    // discretisation error.
     assert!(drive < 0.2 && rail < 0.05, "drive {drive} N, rail {rail} N");
+}
+
+#[test]
+fn through_the_ringing_window_the_engine_forces_approach_the_analytic_ones_as_the_step_shrinks() {
+    let mut found = Vec::new();
+    for &(hz, drive_measured, rail_measured) in &MEASURED_WINDOWED {
+        let (drive, rail) = differences(hz, None);
+        assert!(
+            drive < 3.0 * drive_measured && rail < 3.0 * rail_measured,
+            "{hz} Hz: drive {drive} N (measured {drive_measured}), rail {rail} N (measured {rail_measured})"
+        );
+        found.push((drive, rail));
+    }
+    let (coarse, fine) = (found[0], found[2]);
+    assert!(
+        fine.0 < 0.5 * coarse.0 && fine.1 < 0.5 * coarse.1,
+        "240 Hz {coarse:?}, 960 Hz {fine:?}"
+    );
 }
 
 #[test]
@@ -89,4 +136,81 @@ fn the_load_comparison_finds_the_largest_differences_and_skips_unmatched_instant
     assert_eq!(c.max_rail, (0.25, 2, 1.0));
     assert_eq!((c.peak_drive, c.peak_rail), (5.0, 2.0));
     assert!(c.csv().starts_with("t,drive_error,rail_error,rail_handle\n1,0.5"));
+}
+
+/// The analytic forces at `t` (s) averaged as the engine averages its own:
+/// the triangle of half-width `h` (s), each handle's force in the frame of
+/// the board carrying it, turned back with that board at `t` (midpoint rule
+/// on `m` points).
+fn analytic_window_mean(model: &AnalyticModel<'_>, t: f64, h: f64, m: usize) -> Vec<nalgebra::Vector2<f64>> {
+    use nalgebra::{Rotation2, Vector2};
+    let angles = |st: &benchdragon::chain::ChainState| -> Vec<f64> {
+        (0..st.position.len())
+            .map(|i| {
+                let k = i.saturating_sub(1);
+                let d = st.position[k] - st.position[k + 1];
+                d.y.atan2(d.x)
+            })
+            .collect()
+    };
+    let mut acc: Vec<Vector2<f64>> = Vec::new();
+    let mut weight = 0.0;
+    for j in 0..m {
+        let tau = t - h + (j as f64 + 0.5) * 2.0 * h / m as f64;
+        let w = 1.0 - (tau - t).abs() / h;
+        let st = model.state(tau).unwrap();
+        let loads = loads_at(model, &st);
+        let l = loads.last().unwrap();
+        acc.resize(l.force.len(), Vector2::zeros());
+        for ((a, f), an) in acc.iter_mut().zip(&l.force).zip(angles(&st)) {
+            *a += Rotation2::new(-an) * f * w;
+        }
+        weight += w;
+    }
+    let st = model.state(t).unwrap();
+    acc.iter()
+        .zip(angles(&st))
+        .map(|(a, an)| Rotation2::new(an) * (a / weight))
+        .collect()
+}
+
+#[test]
+fn on_the_turnaround_the_engines_window_means_follow_the_analytic_ones_up_the_near_divergence() {
+    use benchdragon::run::head_motion;
+    use benchdragon::scene::load_scene;
+    let scene = load_scene(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/loads_q4.ron"
+    )))
+    .unwrap();
+    let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head_motion(&scene));
+    // The scene's 480 Hz x 1 substep, started on the analytic chain at
+    // t = 8 s, run to 14 s: the windows (h = 1.86 s) of t = 10, 11 and 12 s
+    // lie inside, the last reaching past the 21 kN peak at t = 12.863 s.
+    let mut engine = EngineModel::new(
+        scene.path.as_ref(),
+        &scene.dragon,
+        head_motion(&scene),
+        scene.engine,
+        8.0,
+    )
+    .unwrap();
+    let h = engine.ringing_period();
+    let (_, loads) = engine.run_with_loads(&[10.0, 11.0, 12.0, 14.0], h).unwrap();
+    let mut worst = 0.0_f64;
+    for l in loads.iter().filter(|l| l.t <= 12.0) {
+        let a = analytic_window_mean(&model, l.t, h, 2000);
+        let scale = a.iter().map(|f| f.norm()).fold(0.0, f64::max);
+        let diff = a.iter().zip(&l.force).map(|(a, e)| (a - e).norm()).fold(0.0, f64::max);
+        eprintln!(
+            "t = {} s: drive {:.1} N (analytic window mean {:.1} N), largest difference {diff:.1} N of {scale:.1} N",
+            l.t,
+            l.force[0].norm(),
+            a[0].norm()
+        );
+        worst = worst.max(diff / scale);
+    }
+    // Measured 3.1e-2 (t = 12 s; 5.6e-3 at 10 s, 1.9e-2 at 11 s); at 960 Hz
+    // (h = 0.93 s) 2.5e-2, 1.5e-3 and 3.7e-4.
+    assert!(worst < 0.1, "relative difference {worst}");
 }
