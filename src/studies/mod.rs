@@ -5,14 +5,23 @@
 //! - [`turnaround`] (question 4): the S-curve, its trajectory table, and
 //!   whether another S-curve is shorter;
 //! - [`speed_limit`] (question 5): the largest head speed that keeps every
-//!   handle at or below a speed limit.
+//!   handle at or below a speed limit;
+//! - [`fastest_passage()`] (issue 16): the time-optimal head speed profile
+//!   over a passage on any path under that limit, with
+//!   [`passage_profile`], its forward–backward core for any limit curve.
 
 mod clearance;
+pub mod fastest_passage;
 pub mod min_pitch;
+mod passage_limit;
+pub mod passage_profile;
 pub mod speed_limit;
 pub mod turnaround;
 
 pub use self::clearance::{window_clearance, ClearanceOptions, WindowClearance};
+pub use self::fastest_passage::{
+    fastest_passage, Bound, PassageCuts, PassageOptions, PassageResult, PassageSegment, ProfilePoint,
+};
 pub use self::min_pitch::{coil_in_clearance, min_pitch, Clearance, MinPitchOptions, MinPitchResult};
 pub use self::speed_limit::{max_head_speed, SpeedLimitOptions, SpeedLimitResult};
 pub use self::turnaround::{
@@ -36,6 +45,14 @@ pub enum StudyError {
     /// figure of its speeds means anything.
     #[error("the dragon cannot follow the path: {0}")]
     Discontinuous(Discontinuity),
+    /// A study setting is unusable (not finite, out of order, out of range).
+    #[error("{field}: {reason}")]
+    BadOption {
+        /// The setting's name, as the scene spells it.
+        field: &'static str,
+        /// What is wrong.
+        reason: String,
+    },
     /// A search found no sign change where one was needed.
     #[error("{what}: no sign change on [{lo}, {hi}]")]
     NoBracket {

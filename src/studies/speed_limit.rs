@@ -91,13 +91,15 @@ pub struct SpeedLimitResult {
     pub refined: usize,
 }
 
-/// Solves handles down to the first two on the coil-in spiral (s ≤ 0),
-/// extending the solve when needed; `hint` is the number of boards solved
-/// last time.
-fn solve_front(
+/// Solves handles down to the first two on the coil-in spiral (s ≤
+/// `coil_in_end`, m), extending the solve when needed; `hint` is the number
+/// of boards solved last time. Returns the number of handles that can
+/// matter: those ahead of the first on the coil-in spiral, and it.
+pub(super) fn solve_front(
     model: &AnalyticModel<'_>,
     t: Second,
     hint: usize,
+    coil_in_end: Meter,
     warm: Option<&ChainState>,
     out: &mut ChainState,
 ) -> Result<usize, ModelError> {
@@ -106,8 +108,8 @@ fn solve_front(
     loop {
         model.partial_state_into(t, boards, warm, out)?;
         let n = out.len();
-        if boards == all || (out.s[n - 1] <= 0.0 && out.s[n - 2] <= 0.0) {
-            let first_in = out.s.iter().position(|&s| s <= 0.0).unwrap_or(n - 1);
+        if boards == all || (out.s[n - 1] <= coil_in_end && out.s[n - 2] <= coil_in_end) {
+            let first_in = out.s.iter().position(|&s| s <= coil_in_end).unwrap_or(n - 1);
             return Ok(first_in + 1);
         }
         boards = (boards * 2).min(all);
@@ -175,7 +177,7 @@ pub fn max_head_speed(
 /// The ratios mean something only if every handle moves continuously over
 /// the passage `[t_start, t_end]` (s): checked on a 1 s table of the whole
 /// chain.
-fn check_passage(model: &AnalyticModel<'_>, t_start: Second, t_end: Second) -> Result<(), StudyError> {
+pub(super) fn check_passage(model: &AnalyticModel<'_>, t_start: Second, t_end: Second) -> Result<(), StudyError> {
     let m = ((t_end - t_start).ceil().max(1.0)) as usize;
     let check_times: Vec<Second> = (0..=m)
         .map(|k| t_start + (t_end - t_start) * k as f64 / m as f64)
@@ -200,7 +202,7 @@ fn ratio_grid(model: &AnalyticModel<'_>, times: &[Second]) -> Result<Vec<Vec<f64
             let mut warm = ChainState::default();
             let mut hint = 4;
             for (j, &t) in chunk.iter().enumerate() {
-                hint = solve_front(model, t, hint, (j > 0).then_some(&warm), &mut st)?;
+                hint = solve_front(model, t, hint, 0.0, (j > 0).then_some(&warm), &mut st)?;
                 out.push(st.speed[..hint.min(st.len())].to_vec());
                 std::mem::swap(&mut st, &mut warm);
             }
