@@ -37,6 +37,8 @@ pub enum StudyFigures {
     MaxHeadSpeed(MaxHeadSpeedFigures),
     /// Question 5 from the engine's body velocities.
     EngineMaxHeadSpeed(EngineMaxHeadSpeedFigures),
+    /// Issue 16's fastest passage, analytic.
+    FastestPassage(FastestPassageFigures),
 }
 
 /// A clearance of the coil-in spiral at one pitch (question 3).
@@ -223,6 +225,53 @@ pub struct EngineMaxHeadSpeedFigures {
     pub analytic_max_head_speed: MeterPerSecond,
     /// The limit (m/s).
     pub speed_limit: MeterPerSecond,
+}
+
+/// Issue 16: the time-optimal head speed profile over a passage, keeping
+/// every handle at or under the limit (the profile itself is
+/// `profile.csv`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct FastestPassageFigures {
+    /// The least passage time (s).
+    pub min_passage_time: Second,
+    /// The largest constant head speed over the same passage (m/s).
+    pub constant_speed: MeterPerSecond,
+    /// The passage time at that constant speed (s).
+    pub constant_speed_time: Second,
+    /// constant_speed_time − min_passage_time (s).
+    pub time_saved: Second,
+    /// Head arc length at the start (m).
+    pub from: Meter,
+    /// Head arc length at the end (m).
+    pub to: Meter,
+    /// The handle speed limit (m/s).
+    pub speed_limit: MeterPerSecond,
+    /// The head's own speed limit (m/s), if any.
+    pub head_speed_limit: Option<MeterPerSecond>,
+    /// The head's acceleration limit (m/s²), if any.
+    pub head_accel_limit: Option<f64>,
+    /// The largest handle speed over head speed over the passage.
+    pub peak_speed_ratio: f64,
+    /// Head arc length at that peak (m).
+    pub peak_head_s: Meter,
+    /// The handle at that peak (0 = head).
+    pub peak_handle: usize,
+    /// Every handle that binds somewhere, in order of first binding (0 = head).
+    pub binding_handles: Vec<usize>,
+    /// Kinks of the limit curve cut: binding handle changes.
+    pub binding_switches: usize,
+    /// Kinks cut where a handle that matters crosses a path joint.
+    pub joint_crossings: usize,
+    /// Kinks cut where the head speed limit starts or stops binding.
+    pub head_limit_crossings: usize,
+    /// Segments of the profile (on the limit curve, accelerating, braking).
+    pub segments: usize,
+    /// Grid samples of the limit curve.
+    pub grid_samples: usize,
+    /// Chain solves after the grid (cuts, switching points, quadrature).
+    pub evaluations: usize,
+    /// The quadrature's estimated error, summed (s).
+    pub time_error_estimate: Second,
 }
 
 /// How the engine's error control used rapier's Gauss–Seidel sweeps.

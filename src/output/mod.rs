@@ -13,6 +13,7 @@ mod file;
 mod files;
 mod loads;
 mod plot;
+mod profile;
 mod scan;
 mod summary;
 mod table;
@@ -31,19 +32,20 @@ pub use self::dir::{
     LOCK_WAIT, MAX_NAME_BYTES,
 };
 pub use self::figures::{
-    ClearanceFigures, EngineMaxHeadSpeedFigures, EngineMinPitchFigures, EnginePitchVerdict, EngineRunFigures, GridPeak,
-    MaxHeadSpeedFigures, MinPitchFigures, SCurveFigures, ScanRow, ShorteningFigures, StudyFigures, SweepFigures,
-    TurnaroundFigures,
+    ClearanceFigures, EngineMaxHeadSpeedFigures, EngineMinPitchFigures, EnginePitchVerdict, EngineRunFigures,
+    FastestPassageFigures, GridPeak, MaxHeadSpeedFigures, MinPitchFigures, SCurveFigures, ScanRow, ShorteningFigures,
+    StudyFigures, SweepFigures, TurnaroundFigures,
 };
 pub use self::file::{file_target, write_file_atomic};
 pub use self::files::{report_files, scene_files, FileOptions, FilesError};
 pub use self::loads::{loads_csv, loads_summary, loads_text, side_name};
 pub use self::plot::{
-    clearance_plot, dragon_picture, error_plot, force_heatmap, force_picture, picture_handles, report_pictures,
-    shortening_plot, speed_heatmap, speed_ratio_plot, study_pictures, sweep_plot, trajectory_plot, DragonPicture,
-    ImageFormat, Mark, PlotError, SCurveMarks, ShorteningPoint, SpeedRatios, StudyDragon, StudyPlot, SweepSeries,
-    DEFAULT_PICTURE_SIZE, HIGHLIGHT_FILL, LEVELS,
+    clearance_plot, dragon_picture, error_plot, force_heatmap, force_picture, passage_plot, picture_handles,
+    report_pictures, shortening_plot, speed_heatmap, speed_ratio_plot, study_pictures, sweep_plot, trajectory_plot,
+    DragonPicture, ImageFormat, Mark, PassagePlot, PlotError, SCurveMarks, ShorteningPoint, SpeedRatios, StudyDragon,
+    StudyPlot, SweepSeries, DEFAULT_PICTURE_SIZE, HIGHLIGHT_FILL, LEVELS,
 };
+pub use self::profile::{profile_csv, ProfileRow};
 pub use self::scan::scan_csv;
 pub use self::summary::{human_summary, summary_json};
 pub use self::table::{ContactReport, Report, ReportRow};

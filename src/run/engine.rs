@@ -120,6 +120,14 @@ pub fn run_engine_with_progress(
             trajectory(&mut run, report_times, progress, &mut report)?
         }
         Study::FirstContact { .. } => contact(&mut run, progress, &mut report)?,
+        Study::FastestPassage { .. } => {
+            return Err(scene.error(
+                "study",
+                "the FastestPassage study runs in the analytic model only (`--model analytic`): the engine \
+                 cannot yet drive the head by a speed profile; run its profile.csv as a head speed profile \
+                 of a Trajectory scene instead",
+            ))
+        }
     }
     if scene.outputs.loads && !report.states.is_empty() {
         engine_loads(scene, cancel, &mut report)?;

@@ -106,6 +106,7 @@ pub fn study_error(scene: &Scene, e: StudyError) -> SceneError {
     match e {
         StudyError::Model(m) => model_error(scene, m),
         StudyError::Discontinuous(d) => continuity_error(scene, &d),
+        StudyError::BadOption { field, ref reason } => scene.error(&format!("study.{field}"), reason),
         other => scene.error("study", other),
     }
 }

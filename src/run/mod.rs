@@ -15,6 +15,7 @@ mod compare;
 mod engine;
 mod errors;
 mod loads;
+mod passage;
 mod pictures;
 mod report;
 

@@ -365,6 +365,35 @@ pub enum StudyConfig {
         #[serde(default = "default_speed_limit")]
         speed_limit: f64,
     },
+    /// Issue 16 on any path: the time-optimal head speed profile taking the
+    /// head from arc length `from` to `to` with no handle over
+    /// `speed_limit` (on a `Turnaround` path s = 0 where the S-curve starts).
+    FastestPassage {
+        /// Head arc length at the start (m).
+        from: f64,
+        /// Head arc length at the end (m), > `from`.
+        to: f64,
+        /// The speed no handle may exceed (m/s) (default: `2.0`).
+        #[serde(default = "default_speed_limit")]
+        speed_limit: f64,
+        /// The head's own speed limit (m/s) (default: none).
+        #[serde(default)]
+        head_speed_limit: Option<f64>,
+        /// The head's acceleration and braking limit (m/s²) (default: none).
+        #[serde(default)]
+        head_accel_limit: Option<f64>,
+        /// Head speed at `from` (m/s), with an acceleration limit (default:
+        /// as fast as the limit allows).
+        #[serde(default)]
+        start_speed: Option<f64>,
+        /// Head speed at `to` (m/s), with an acceleration limit (default:
+        /// as fast as the limit allows).
+        #[serde(default)]
+        end_speed: Option<f64>,
+        /// Step of the grid of head positions (m) (default: `0.25`).
+        #[serde(default = "default_passage_step")]
+        grid_step: f64,
+    },
 }
 
 fn default_scan() -> (f64, f64) {
@@ -378,4 +407,7 @@ fn default_pitch_tol() -> f64 {
 }
 fn default_speed_limit() -> f64 {
     2.0
+}
+fn default_passage_step() -> f64 {
+    0.25
 }

@@ -3,7 +3,7 @@
 //! meets a plotters backend), the dragon at one instant (`dragon`), lines
 //! and error curves (`lines`), the speed heat map (`heatmap`), the sweep
 //! panels (`sweep`), the studies' own figures (`clearance`, `shortening`,
-//! `ratio`, gathered by `study`) and the standard set a run writes
+//! `ratio`, `passage`, gathered by `study`) and the standard set a run writes
 //! (`report`).
 
 mod clearance;
@@ -13,6 +13,7 @@ mod figure;
 mod forces;
 mod heatmap;
 mod lines;
+mod passage;
 mod ratio;
 mod report;
 mod shortening;
@@ -28,6 +29,7 @@ pub use self::figure::{ImageFormat, PlotError, DEFAULT_PICTURE_SIZE};
 pub use self::forces::force_picture;
 pub use self::heatmap::{force_heatmap, speed_heatmap, LEVELS};
 pub use self::lines::{error_plot, trajectory_plot};
+pub use self::passage::{passage_plot, PassagePlot};
 pub use self::ratio::{speed_ratio_plot, SpeedRatios};
 pub use self::report::{picture_handles, report_pictures};
 pub use self::shortening::shortening_plot;

@@ -6,11 +6,14 @@
 //! - question 4 (`Turnaround`): the S-curve's arcs, centres and tangent
 //!   points over the dragon, and the shortening study as a chart;
 //! - question 5 (`MaxHeadSpeed`): every handle's speed over the passage at
-//!   the answer's head speed, and the dragon at the peak instant.
+//!   the answer's head speed, and the dragon at the peak instant;
+//! - issue 16 (`FastestPassage`): the head speed profile over s with the
+//!   limit curve and the binding handle.
 
 use super::clearance::clearance_plot;
 use super::dragon::{dragon_picture, DragonPicture, Mark};
 use super::figure::{ImageFormat, PlotError, DEFAULT_PICTURE_SIZE};
+use super::passage::{passage_plot, PassagePlot};
 use super::ratio::{speed_ratio_plot, SpeedRatios};
 use super::shortening::shortening_plot;
 use crate::chain::ChainState;
@@ -88,6 +91,8 @@ pub enum StudyPlot {
         /// The dragon at the peak instant, the fastest board red.
         dragon: StudyDragon,
     },
+    /// Issue 16's fastest passage.
+    FastestPassage(PassagePlot),
 }
 
 fn dragon_file(
@@ -200,6 +205,9 @@ pub fn study_pictures(
                 Some(((-m, m), (-m, m))),
                 format,
             )?);
+        }
+        StudyPlot::FastestPassage(data) => {
+            files.push((format!("profile.{ext}"), passage_plot(data, format, (1200, 800))?));
         }
     }
     Ok(files)

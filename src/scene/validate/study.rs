@@ -2,11 +2,16 @@
 //! checked against the path and the dragon.
 
 use super::Checker;
+use super::MAX_SIZE;
 use crate::dragon::DragonSpec;
 use crate::path::{CompositePath, SCurve};
 use crate::scene::checked::{SceneError, Study, TurnaroundPath};
 use crate::scene::config::{HeadStart, PathConfig, SceneConfig, StudyConfig};
-use crate::studies::{MinPitchOptions, ShorteningOptions, SpeedLimitOptions};
+use crate::studies::{MinPitchOptions, PassageOptions, ShorteningOptions, SpeedLimitOptions};
+
+/// Most grid samples of a `FastestPassage` study: each solves the chain, so
+/// 100,000 (a 200 m passage at 2 mm) bounds its time to about a minute.
+const FASTEST_PASSAGE_MAX_SAMPLES: usize = 100_000;
 use std::sync::Arc;
 
 impl Checker<'_> {
@@ -73,6 +78,81 @@ impl Checker<'_> {
                     path: TurnaroundPath(turnaround.clone()),
                 }
             }
+            StudyConfig::FastestPassage {
+                from,
+                to,
+                speed_limit,
+                head_speed_limit,
+                head_accel_limit,
+                start_speed,
+                end_speed,
+                grid_step,
+            } => self.fastest_passage(
+                turnaround.is_some(),
+                (*from, *to),
+                *speed_limit,
+                (*head_speed_limit, *head_accel_limit),
+                (*start_speed, *end_speed),
+                *grid_step,
+            )?,
+        })
+    }
+
+    /// Issue 16's fastest passage: every setting finite and in range; the
+    /// passage's place on the path is checked by the study itself (its
+    /// error names `study.from` or `study.to`).
+    fn fastest_passage(
+        &self,
+        on_turnaround: bool,
+        (from, to): (f64, f64),
+        speed_limit: f64,
+        (head_speed_limit, head_accel_limit): (Option<f64>, Option<f64>),
+        (start_speed, end_speed): (Option<f64>, Option<f64>),
+        grid_step: f64,
+    ) -> Result<Study, SceneError> {
+        let from = self.num(
+            "study.from",
+            from,
+            from.abs() <= MAX_SIZE,
+            "must be a path arc length (m)",
+        )?;
+        let to = self.num("study.to", to, to > from, "must be after study.from (m)")?;
+        self.num("study.to", to, to.abs() <= MAX_SIZE, "must be a path arc length (m)")?;
+        let limit = self.num("study.speed_limit", speed_limit, speed_limit > 0.0, "must be > 0 m/s")?;
+        let positive = |field: &str, x: Option<f64>, unit: &str| -> Result<Option<f64>, SceneError> {
+            x.map(|x| self.num(field, x, x > 0.0, &format!("must be > 0 {unit}")))
+                .transpose()
+        };
+        let head_speed_limit = positive("study.head_speed_limit", head_speed_limit, "m/s")?;
+        let head_accel_limit = positive("study.head_accel_limit", head_accel_limit, "m/s²")?;
+        let speed = |field: &str, x: Option<f64>| -> Result<Option<f64>, SceneError> {
+            if x.is_some() && head_accel_limit.is_none() {
+                return Err(self.err(field, "a start or end speed needs study.head_accel_limit"));
+            }
+            x.map(|x| self.num(field, x, x >= 0.0, "must be ≥ 0 m/s")).transpose()
+        };
+        let start_speed = speed("study.start_speed", start_speed)?;
+        let end_speed = speed("study.end_speed", end_speed)?;
+        let step = self.num("study.grid_step", grid_step, grid_step > 0.0, "must be > 0 m")?;
+        if (to - from) / step > FASTEST_PASSAGE_MAX_SAMPLES as f64 {
+            return Err(self.err(
+                "study.grid_step",
+                format!("more than {FASTEST_PASSAGE_MAX_SAMPLES} grid samples over the passage; take a larger step"),
+            ));
+        }
+        Ok(Study::FastestPassage {
+            options: PassageOptions {
+                from,
+                to,
+                speed_limit: limit,
+                head_speed_limit,
+                head_accel_limit,
+                start_speed,
+                end_speed,
+                grid_step: step,
+                coil_in_end: on_turnaround.then_some(0.0),
+                ..PassageOptions::default()
+            },
         })
     }
 
