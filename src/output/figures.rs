@@ -240,6 +240,9 @@ pub struct FastestPassageFigures {
     pub constant_speed_time: Second,
     /// constant_speed_time − min_passage_time (s).
     pub time_saved: Second,
+    /// The passage time of `run_profile.csv` (s): the optimal profile's
+    /// points joined by straight lines lowered to stay under it.
+    pub run_profile_time: Second,
     /// Head arc length at the start (m).
     pub from: Meter,
     /// Head arc length at the end (m).

@@ -1,6 +1,7 @@
 //! Issue 16's fastest passage in a run: the study on the scene's path, its
-//! typed figures (`summary.json`, `run --json`), `profile.csv` and its
-//! picture.
+//! typed figures (`summary.json`, `run --json`), `profile.csv`, its
+//! picture, and `run_profile.csv`: a piecewise-linear profile under the
+//! optimal one that a scene's `head.profile` can drive a run with.
 
 use super::errors::study_error;
 use crate::output::{profile_csv, FastestPassageFigures, PassagePlot, ProfileRow, Report, StudyFigures, StudyPlot};
@@ -30,6 +31,13 @@ pub(super) fn fastest_passage_run(
     report
         .extra_files
         .push(("profile.csv".into(), profile_csv(&rows).into_bytes()));
+    let mut run_csv = String::from("s,head_speed\n");
+    for (s, v) in &r.run_profile {
+        run_csv.push_str(&format!("{s:.12},{v:.15}\n"));
+    }
+    report
+        .extra_files
+        .push(("run_profile.csv".into(), run_csv.into_bytes()));
     report.study_plot = Some(StudyPlot::FastestPassage(PassagePlot {
         points: r
             .profile
@@ -52,6 +60,7 @@ fn figures(r: &PassageResult, o: &PassageOptions) -> FastestPassageFigures {
         constant_speed: r.constant_speed,
         constant_speed_time: r.constant_speed_time,
         time_saved: r.time_saved(),
+        run_profile_time: r.run_profile_time,
         from: o.from,
         to: o.to,
         speed_limit: o.speed_limit,

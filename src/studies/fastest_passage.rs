@@ -68,6 +68,10 @@ pub struct PassageOptions {
     /// A handle is a candidate for binding in a grid interval when its ratio
     /// at either end is within this fraction of the largest (default: `1e-3`).
     pub refine_margin: f64,
+    /// With an acceleration limit, the limit curve is sampled this many
+    /// times per grid step for the forward–backward passes, which find
+    /// where a ramp leaves the curve from these samples (default: `16`).
+    pub accel_refine: usize,
     /// Accuracy of every switching point and kink (m) (default: `1e-12`).
     pub s_tol: Meter,
     /// Accuracy of the quadrature between two samples (s) (default: `1e-11`).
@@ -87,6 +91,7 @@ impl Default for PassageOptions {
             grid_step: 0.25,
             coil_in_end: None,
             refine_margin: 1e-3,
+            accel_refine: 16,
             s_tol: 1e-12,
             time_tol: 1e-11,
         }
@@ -167,6 +172,12 @@ pub struct PassageResult {
     pub evaluations: usize,
     /// The quadrature's estimated error, summed (s).
     pub time_error: Second,
+    /// A profile to drive a run with: (s (m), head speed (m/s)) joined by
+    /// straight lines, under the optimal one everywhere (see
+    /// [`run_profile`]).
+    pub run_profile: Vec<(Meter, MeterPerSecond)>,
+    /// The passage time of `run_profile` (s), ≥ `min_passage_time`.
+    pub run_profile_time: Second,
 }
 
 impl PassageResult {
@@ -192,7 +203,7 @@ fn check_options(opts: &PassageOptions, path: &dyn Path) -> Result<(), StudyErro
     let (lo, hi) = path.s_range();
     if opts.from < lo || opts.to > hi {
         return bad(
-            "from",
+            if opts.from < lo { "from" } else { "to" },
             format!(
                 "the passage [{}, {}] m leaves the path's arc length range [{lo}, {hi}] m",
                 opts.from, opts.to
@@ -227,6 +238,9 @@ fn check_options(opts: &PassageOptions, path: &dyn Path) -> Result<(), StudyErro
                 opts.grid_step
             ),
         );
+    }
+    if opts.accel_refine == 0 || opts.accel_refine > 1000 {
+        return bad("accel_refine", format!("{} must be in 1..=1000", opts.accel_refine));
     }
     for (field, x) in [
         ("refine_margin", opts.refine_margin),
@@ -274,10 +288,10 @@ pub fn fastest_passage(
     };
     let cap = opts.head_speed_limit.unwrap_or(f64::INFINITY);
     let mut st = ChainState::default();
+    let limit_pieces: Vec<_> = pieces.iter().map(|p| p.piece.clone()).collect();
     let v = |s: Meter| -> Result<MeterPerSecond, StudyError> {
         Ok((opts.speed_limit / chain.ratio(s, binding_at(s), &mut st)?).min(cap))
     };
-    let limit_pieces: Vec<_> = pieces.iter().map(|p| p.piece.clone()).collect();
     let profile = time_optimal_profile(
         &limit_pieces,
         v,
@@ -285,11 +299,17 @@ pub fn fastest_passage(
             accel_limit: opts.head_accel_limit,
             start_speed: opts.start_speed,
             end_speed: opts.end_speed,
+            pass_refine: opts.accel_refine,
             s_tol: opts.s_tol,
             time_tol: opts.time_tol,
         },
     )?;
     let (peak_ratio, peak_s, peak_handle) = peak(&chain, &samples, &binding_at, opts)?;
+    let mut st = ChainState::default();
+    let v_lim = |s: Meter| -> Result<MeterPerSecond, StudyError> {
+        Ok((opts.speed_limit / chain.ratio(s, binding_at(s), &mut st)?).min(cap))
+    };
+    let (run_profile, run_profile_time) = run_profile(&profile.points, v_lim, opts.s_tol)?;
     let constant_speed = (opts.speed_limit / peak_ratio).min(cap);
     let points: Vec<ProfilePoint> = profile
         .points
@@ -328,7 +348,64 @@ pub fn fastest_passage(
         samples: samples.len(),
         evaluations: profile.evaluations,
         time_error: profile.time_error,
+        run_profile,
+        run_profile_time,
     })
+}
+
+/// The optimal profile's points joined by straight lines, each node lowered
+/// so that no line rises above the optimal profile: between two points on
+/// the limit curve the line's largest excess over v_lim is found by
+/// Brent's maximisation (to `s_tol`, m) and both ends of that line are
+/// lowered by it; on a ramp (v = √(c ± 2a·s), concave) a chord lies below
+/// already. Returns the points and their passage time (s), in closed form
+/// per line: ∫ ds / (v₀ + k·x) = ln(1 + k·d/v₀) / k.
+pub fn run_profile(
+    points: &[super::passage_profile::SpeedPoint],
+    mut v_lim: impl FnMut(Meter) -> Result<MeterPerSecond, StudyError>,
+    s_tol: Meter,
+) -> Result<(Vec<(Meter, MeterPerSecond)>, Second), StudyError> {
+    let n = points.len();
+    let mut excess = vec![0.0; n.saturating_sub(1)];
+    for k in 0..n.saturating_sub(1) {
+        let (a, b) = (&points[k], &points[k + 1]);
+        if a.kind != SegmentKind::Curve || b.s <= a.s {
+            continue;
+        }
+        let line = |s: Meter| a.v + (b.v - a.v) * (s - a.s) / (b.s - a.s);
+        let m = try_brent_max(
+            |s| v_lim(s).map(|v| line(s) - v),
+            a.s,
+            b.s,
+            Tolerance {
+                max_iter: 300,
+                ..Tolerance::absolute(s_tol.max(1e-10 * (b.s - a.s)))
+            },
+        )?;
+        // The excess is at least 0 at the ends; a margin of 1e-13 m/s covers
+        // the maximiser's abscissa error.
+        excess[k] = m.value.max(0.0) + if m.value > 0.0 { 1e-13 } else { 0.0 };
+    }
+    let nodes: Vec<(Meter, MeterPerSecond)> = (0..n)
+        .map(|k| {
+            let left = if k > 0 { excess[k - 1] } else { 0.0 };
+            let right = excess.get(k).copied().unwrap_or(0.0);
+            (points[k].s, points[k].v - left.max(right))
+        })
+        .collect();
+    let time = nodes
+        .windows(2)
+        .map(|w| {
+            let (d, v0) = (w[1].0 - w[0].0, w[0].1);
+            let k = (w[1].1 - w[0].1) / d;
+            if (k * d / v0).abs() < 1e-12 {
+                d / v0
+            } else {
+                (k * d / v0).ln_1p() / k
+            }
+        })
+        .sum();
+    Ok((nodes, time))
 }
 
 /// The largest ratio over the passage: the grid's largest, refined by

@@ -88,6 +88,11 @@ pub struct ProfileOptions {
     pub start_speed: Option<MeterPerSecond>,
     /// Speed at the end (m/s), or the curve's (default: `None`).
     pub end_speed: Option<MeterPerSecond>,
+    /// The passes see each interval between two samples cut into this many
+    /// (evaluating the curve there): they find where a ramp leaves the
+    /// curve from the samples, so a narrow dip needs them dense (default:
+    /// `1`).
+    pub pass_refine: usize,
     /// Accuracy of every switching point (m) (default: `1e-12`).
     pub s_tol: Meter,
     /// Accuracy of the quadrature of each interval between two samples (s)
@@ -101,6 +106,7 @@ impl Default for ProfileOptions {
             accel_limit: None,
             start_speed: None,
             end_speed: None,
+            pass_refine: 1,
             s_tol: 1e-12,
             time_tol: 1e-11,
         }
@@ -157,8 +163,9 @@ pub fn time_optimal_profile(
                 evaluations += 1;
                 v(s)
             };
-            let forward = forward_pass(pieces, &mut count, a, opts.start_speed, opts)?;
-            let mirrored: Vec<LimitPiece> = pieces
+            let dense = densify(pieces, opts.pass_refine.max(1), &mut count)?;
+            let forward = forward_pass(&dense, &mut count, a, opts.start_speed, opts)?;
+            let mirrored: Vec<LimitPiece> = dense
                 .iter()
                 .rev()
                 .map(|p| LimitPiece {
@@ -299,6 +306,30 @@ fn forward_pass(
         });
     }
     Ok(segments)
+}
+
+/// `pieces` with every interval between two samples cut into `parts`,
+/// the new samples evaluated by `v` (m/s).
+fn densify(
+    pieces: &[LimitPiece],
+    parts: usize,
+    v: &mut impl FnMut(Meter) -> Result<MeterPerSecond, StudyError>,
+) -> Result<Vec<LimitPiece>, StudyError> {
+    pieces
+        .iter()
+        .map(|p| {
+            let mut samples = Vec::with_capacity(p.samples.len());
+            for w in p.samples.windows(2) {
+                samples.push(w[0]);
+                for j in 1..parts {
+                    let s = w[0].0 + (w[1].0 - w[0].0) * j as f64 / parts as f64;
+                    samples.push((s, v(s)?));
+                }
+            }
+            samples.push(p.samples[p.samples.len() - 1]);
+            Ok(LimitPiece { samples })
+        })
+        .collect()
 }
 
 /// v² (m²/s²) of a segment kind at `s` for the acceleration limit `a`
