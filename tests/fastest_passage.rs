@@ -364,3 +364,27 @@ fn the_engine_runs_the_profile_and_exceeds_the_limit_only_by_its_own_error() {
         "{worst} with the engine's error {diff}"
     );
 }
+
+#[test]
+fn the_passage_time_does_not_depend_on_the_grid() {
+    // The kinks are cut exactly and every piece is integrated to 1e-11 s,
+    // so the grid only decides what is found, not how well: measured
+    // differences 1e-13 s between grids of 0.5, 0.25, 0.125 and 0.0625 m.
+    for accel in [None, Some(ACCEL)] {
+        let coarse = fastest_passage(
+            &DragonSpec::contest(),
+            &crate_path(),
+            &PassageOptions {
+                coil_in_end: Some(0.0),
+                head_accel_limit: accel,
+                grid_step: 0.5,
+                ..PassageOptions::default()
+            },
+        )
+        .unwrap();
+        let fine = if accel.is_some() { accelerated() } else { plain() };
+        let d = coarse.min_passage_time - fine.min_passage_time;
+        println!("{accel:?}: 0.5 m grid − 0.25 m grid = {d:+.3e} s");
+        assert!(d.abs() < 1e-9, "{d}");
+    }
+}
