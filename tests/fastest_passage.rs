@@ -141,7 +141,7 @@ fn the_limit_curve_matches_the_reference_at_every_profile_point() {
 fn simpson(grid: &[(f64, f64)], stride: usize) -> f64 {
     let pts: Vec<f64> = grid.iter().step_by(stride).map(|&(_, r)| r.max(1.0) / LIMIT).collect();
     let n = pts.len() - 1;
-    assert!(n % 2 == 0);
+    assert!(n.is_multiple_of(2));
     let h = H * stride as f64;
     let mut sum = pts[0] + pts[n];
     for (k, &f) in pts.iter().enumerate().take(n).skip(1) {
@@ -215,23 +215,6 @@ fn with_an_acceleration_limit_the_ramps_stay_under_the_curve_and_the_speed_chang
     assert!(r.min_passage_time > plain().min_passage_time);
 }
 
-fn pieces_of(v: impl Fn(f64) -> f64, knots: &[f64], step: f64) -> Vec<LimitPiece> {
-    knots
-        .windows(2)
-        .map(|w| {
-            let n = ((w[1] - w[0]) / step).ceil() as usize;
-            LimitPiece {
-                samples: (0..=n)
-                    .map(|k| {
-                        let s = w[0] + (w[1] - w[0]) * k as f64 / n as f64;
-                        (s, v(s))
-                    })
-                    .collect(),
-            }
-        })
-        .collect()
-}
-
 #[test]
 fn one_speed_bump_on_a_straight_line_gives_the_closed_form_ramps_and_time() {
     // v_lim = min(V, v_b + c·|s − s_b|): a kinked bump to v_b at s_b on an
@@ -241,7 +224,7 @@ fn one_speed_bump_on_a_straight_line_gives_the_closed_form_ramps_and_time() {
     let (l, big_v, v_b, s_b, c, a) = (100.0, 3.0, 1.0, 40.0, 20.0, 0.5);
     let v = move |s: f64| (v_b + c * (s - s_b).abs()).min(big_v);
     let dk = (big_v - v_b) / c;
-    let pieces = pieces_of(v, &[0.0, s_b - dk, s_b, s_b + dk, l], 0.5);
+    let pieces = LimitPiece::pieces(v, &[0.0, s_b - dk, s_b, s_b + dk, l], 0.5);
     let opts = ProfileOptions {
         accel_limit: Some(a),
         ..ProfileOptions::default()
@@ -268,7 +251,7 @@ fn a_standing_start_and_stop_give_the_trapezoid_and_the_triangle() {
         (100.0, 2.0, 2.0 * 2.0 / a + (100.0 - 2.0 * 4.0) / 2.0),
         (4.0, 2.0, 2.0 * (4.0_f64 / a).sqrt()),
     ] {
-        let pieces = pieces_of(|_| big_v, &[0.0, l], 0.25);
+        let pieces = LimitPiece::pieces(|_| big_v, &[0.0, l], 0.25);
         let opts = ProfileOptions {
             accel_limit: Some(a),
             start_speed: Some(0.0),
@@ -387,4 +370,49 @@ fn the_passage_time_does_not_depend_on_the_grid() {
         println!("{accel:?}: 0.5 m grid − 0.25 m grid = {d:+.3e} s");
         assert!(d.abs() < 1e-9, "{d}");
     }
+}
+
+/// The q5 scene with `study` in place of its study.
+fn scene_with(study: &str) -> Result<benchdragon::scene::Scene, benchdragon::scene::SceneError> {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/q5_fastest_passage.ron")).unwrap();
+    let line = text.lines().find(|l| l.trim_start().starts_with("study:")).unwrap();
+    benchdragon::scene::parse_scene(&text.replace(line, &format!("    study: {study},")), "passage.ron")
+}
+
+#[test]
+fn bad_settings_are_refused_naming_their_field_and_line() {
+    for (study, field) in [
+        ("FastestPassage(from: 10.0, to: 5.0)", "study.to"),
+        (
+            "FastestPassage(from: 0.0, to: 5.0, start_speed: Some(1.0))",
+            "study.start_speed",
+        ),
+        (
+            "FastestPassage(from: 0.0, to: 5.0, head_accel_limit: Some(-1.0))",
+            "study.head_accel_limit",
+        ),
+        (
+            "FastestPassage(from: 0.0, to: 5.0, head_speed_limit: Some(0.0))",
+            "study.head_speed_limit",
+        ),
+        (
+            "FastestPassage(from: 0.0, to: 5.0, speed_limit: -2.0)",
+            "study.speed_limit",
+        ),
+        ("FastestPassage(from: 0.0, to: 5.0, grid_step: 0.0)", "study.grid_step"),
+        (
+            "FastestPassage(from: 0.0, to: 1000.0, grid_step: 0.001)",
+            "study.grid_step",
+        ),
+    ] {
+        let e = scene_with(study).unwrap_err().to_string();
+        assert!(e.contains(field) && e.contains("passage.ron:"), "{study}: {e}");
+    }
+}
+
+#[test]
+fn the_engine_refuses_the_study_by_name() {
+    let scene = scene_with("FastestPassage(from: -100.0, to: 100.0)").unwrap();
+    let e = benchdragon::run::run_engine(&scene).unwrap_err().to_string();
+    assert!(e.contains("FastestPassage") && e.contains("analytic"), "{e}");
 }

@@ -40,6 +40,25 @@ pub struct LimitPiece {
 }
 
 impl LimitPiece {
+    /// A known curve `v` (m/s) cut at `knots` (m, increasing) into pieces,
+    /// each sampled evenly at most `step` (m) apart.
+    pub fn pieces(v: impl Fn(Meter) -> MeterPerSecond, knots: &[Meter], step: Meter) -> Vec<Self> {
+        knots
+            .windows(2)
+            .map(|w| {
+                let n = ((w[1] - w[0]) / step).ceil().max(1.0) as usize;
+                Self {
+                    samples: (0..=n)
+                        .map(|k| {
+                            let s = w[0] + (w[1] - w[0]) * k as f64 / n as f64;
+                            (s, v(s))
+                        })
+                        .collect(),
+                }
+            })
+            .collect()
+    }
+
     /// Start (m).
     pub fn s0(&self) -> Meter {
         self.samples[0].0
@@ -472,27 +491,10 @@ fn timed_points(
 mod tests {
     use super::*;
 
-    fn pieces_of(v: impl Fn(f64) -> f64, knots: &[f64], step: f64) -> Vec<LimitPiece> {
-        knots
-            .windows(2)
-            .map(|w| {
-                let n = ((w[1] - w[0]) / step).ceil() as usize;
-                LimitPiece {
-                    samples: (0..=n)
-                        .map(|k| {
-                            let s = w[0] + (w[1] - w[0]) * k as f64 / n as f64;
-                            (s, v(s))
-                        })
-                        .collect(),
-                }
-            })
-            .collect()
-    }
-
     #[test]
     fn without_an_acceleration_limit_the_time_is_the_integral_of_the_curve() {
         let v = |s: f64| 1.0 + 0.5 * (s * 0.3).sin().powi(2);
-        let p = pieces_of(v, &[0.0, 10.0], 0.5);
+        let p = LimitPiece::pieces(v, &[0.0, 10.0], 0.5);
         let r = time_optimal_profile(&p, |s| Ok(v(s)), &ProfileOptions::default()).unwrap();
         // ∫ ds / (1 + sin²(0.3 s)/2): closed form via tan substitution is
         // awkward; compare against a fine composite Simpson rule instead.
@@ -519,7 +521,7 @@ mod tests {
     fn a_constant_curve_with_a_standing_start_accelerates_in_closed_form() {
         // v_lim = 2 m/s, a = 0.5 m/s², start from 0.1 m/s: the ramp reaches
         // 2 m/s after (4 − 0.01)/(2·0.5) = 3.99 m.
-        let p = pieces_of(|_| 2.0, &[0.0, 10.0], 0.5);
+        let p = LimitPiece::pieces(|_| 2.0, &[0.0, 10.0], 0.5);
         let opts = ProfileOptions {
             accel_limit: Some(0.5),
             start_speed: Some(0.1),
