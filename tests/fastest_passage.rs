@@ -416,3 +416,24 @@ fn the_engine_refuses_the_study_by_name() {
     let e = benchdragon::run::run_engine(&scene).unwrap_err().to_string();
     assert!(e.contains("FastestPassage") && e.contains("analytic"), "{e}");
 }
+
+#[test]
+fn the_shipped_run_scene_driven_by_the_profile_keeps_every_handle_under_the_limit() {
+    let p = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/q5_fastest_passage_run.ron");
+    let scene = benchdragon::scene::load_scene(std::path::Path::new(p)).unwrap();
+    let report = benchdragon::run::run_analytic(&scene).unwrap();
+    let worst = report
+        .states
+        .iter()
+        .flat_map(|st| st.speed.iter().copied())
+        .fold(0.0, f64::max);
+    let head_end = report.states.last().unwrap().s[0];
+    println!(
+        "{} samples, largest handle speed {worst:.15} m/s, head at {head_end:.6} m at the end",
+        report.states.len()
+    );
+    // Measured: 2 + 1e-15 m/s on the 0.1 s table, the CSV read back as the
+    // scene's head profile.
+    assert!(worst <= LIMIT + 1e-9 && worst > 1.99, "{worst}");
+    assert!(head_end > 99.9 && head_end < 100.0, "{head_end}");
+}
