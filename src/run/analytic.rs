@@ -52,6 +52,7 @@ pub fn run_analytic_cancellable(scene: &Scene, cancel: &CancelToken) -> Result<R
         Study::MinPitch { options } => min_pitch_study(scene, options, &mut report)?,
         Study::MaxHeadSpeed { options, path } => speed_limit(scene, &path.0, options, &mut report)?,
         Study::FirstContact { .. } => contact(scene, &model, &mut report)?,
+        Study::FastestPassage { options } => super::passage::fastest_passage_run(scene, options, &mut report)?,
     }
     cancel_point(scene, cancel, &report)?;
     for st in report.states.iter().chain(report.contact.as_ref().map(|c| &c.state)) {
