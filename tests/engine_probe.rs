@@ -144,3 +144,112 @@ fn rapier_joint_warm_start_changes_a_hanging_chain() {
     println!("warm 0: {:?}", run(0.0, true));
     println!("off   : {:?}", run(1.0, false));
 }
+
+/// A chain of `PROBE_N` boxes hanging straight down from a fixed body under
+/// gravity, started at rest in its equilibrium pose: the tail's sag below
+/// its exact place and the largest speed after 2 s, with rapier's joint warm
+/// start on and off (`PROBE_SUB` substeps, `PROBE_PGS` sweeps, 120 Hz).
+#[test]
+#[ignore = "measurement"]
+fn rapier_hanging_chain_settles() {
+    use rapier2d_f64::prelude::*;
+    let n = env_f("PROBE_N").unwrap_or(100.0) as usize;
+    let sub = env_f("PROBE_SUB").unwrap_or(4.0) as usize;
+    let pgs = env_f("PROBE_PGS").unwrap_or(1.0) as usize;
+    let run = |warm: bool, coeff: f64| {
+        let mut w = PhysicsWorld::new();
+        w.gravity = Vector::new(0.0, -9.81);
+        w.integration_parameters.dt = 1.0 / 120.0;
+        w.integration_parameters.num_solver_iterations = sub;
+        w.integration_parameters.num_internal_pgs_iterations = pgs;
+        w.integration_parameters.warmstart_joints = warm;
+        w.integration_parameters.warmstart_coefficient = coeff;
+        let ground = w.insert_body(RigidBodyBuilder::fixed());
+        let mut prev = ground;
+        let mut bodies = vec![];
+        for k in 0..n {
+            let (b, _) = w.insert(
+                RigidBodyBuilder::dynamic()
+                    .translation(Vector::new(0.0, -(k as f64) - 0.5))
+                    .rotation(-std::f64::consts::FRAC_PI_2)
+                    .can_sleep(false),
+                ColliderBuilder::cuboid(0.5, 0.05).density(1.0),
+            );
+            let anchor1 = if k == 0 { Vector::ZERO } else { Vector::new(0.5, 0.0) };
+            w.impulse_joints.insert(
+                prev,
+                b,
+                RevoluteJointBuilder::new()
+                    .local_anchor1(anchor1)
+                    .local_anchor2(Vector::new(-0.5, 0.0))
+                    .contacts_enabled(false),
+                true,
+            );
+            prev = b;
+            bodies.push(b);
+        }
+        for _ in 0..240 {
+            w.step();
+        }
+        let tail = w.bodies[prev].translation();
+        let vmax = bodies
+            .iter()
+            .map(|&b| w.bodies[b].linvel().length())
+            .fold(0.0, f64::max);
+        (-(n as f64) + 0.5 - tail.y, vmax)
+    };
+    for (warm, c) in [(false, 1.0), (true, 1.0), (true, 0.9), (true, 0.5)] {
+        let (sag, v) = run(warm, c);
+        println!("n {n} sub {sub} pgs {pgs} warm {warm} coeff {c}: tail sag {sag:.3e} m, max speed {v:.3e} m/s");
+    }
+}
+
+/// The impulses rapier stores in the two joints of two 1 kg boxes hanging
+/// under gravity from a fixed body (at rest they would be 2 m g Δt and
+/// m g Δt per substep), step by step, with the joint warm start off and on:
+/// the stored impulse carries the position correction of the step before.
+#[test]
+#[ignore = "measurement"]
+fn rapier_stored_joint_impulse_of_a_hanging_box() {
+    use rapier2d_f64::prelude::*;
+    for (warm, sub) in [(false, 1usize), (true, 1)] {
+        let mut w = PhysicsWorld::new();
+        w.gravity = Vector::new(0.0, -10.0);
+        w.integration_parameters.dt = 0.01;
+        w.integration_parameters.num_solver_iterations = sub;
+        w.integration_parameters.warmstart_joints = warm;
+        let ground = w.insert_body(RigidBodyBuilder::fixed());
+        let mut prev = ground;
+        let mut js = vec![];
+        for k in 0..2 {
+            let b = w.insert_body(
+                RigidBodyBuilder::dynamic()
+                    .additional_mass_properties(MassProperties::new(Vector::ZERO, 1.0, 1.0))
+                    .translation(Vector::new(0.0, -1.0 - 2.0 * k as f64))
+                    .can_sleep(false),
+            );
+            let a1 = if k == 0 { Vector::ZERO } else { Vector::new(0.0, -1.0) };
+            js.push(
+                w.impulse_joints.insert(
+                    prev,
+                    b,
+                    RevoluteJointBuilder::new()
+                        .local_anchor1(a1)
+                        .local_anchor2(Vector::new(0.0, 1.0)),
+                    true,
+                ),
+            );
+            prev = b;
+        }
+        for k in 0..6 {
+            w.step();
+            println!(
+                "warm {warm} sub {sub} step {k}: impulses {:?} {:?} (m g dt/sub = {}), vy {:.3e}",
+                w.impulse_joints.get(js[0]).map(|j| j.impulses.y),
+                w.impulse_joints.get(js[1]).map(|j| j.impulses.y),
+                10.0 * 0.01 / sub as f64,
+                w.bodies[prev].linvel().y
+            );
+        }
+    }
+}

@@ -30,7 +30,9 @@
 //! 0, the stored impulses multiplied by 1000 before each step: the serpentine's
 //! first 10 s give 5.458e-3 m in every case, to every printed digit; a chain of
 //! 20 boxes hanging under gravity ends at the same point to 1e-14 m
-//! (`tests/engine_probe.rs`).
+//! (`tests/engine_probe.rs`). (Where rapier's warm start does act, on some
+//! short chains or with rapier patched, it makes the chain fly apart: see
+//! the leads measured below.)
 //!
 //! What else was measured (serpentine, first 10 or 30 s, 120 Hz, 4 substeps,
 //! 1 sweep unless said; largest handle error against the analytic model):
@@ -113,6 +115,88 @@
 //! some thousand sweeps per substep, far outside the speed budget; where the
 //! motion is smooth more sweeps do not help at all (question 1, 30 s: 8.2e-7 m
 //! with 4 substeps × 1 sweep, 3.6e-5 m with 2 × 4, 1.25e-4 m with 1 × 8).
+//!
+//! # The leads of issue 11, measured again (15 December 2026)
+//!
+//! Four remedies were proposed after the measurements above; each was built
+//! and measured on the dragon (120 Hz, 4 substeps, the error control on
+//! unless "1 sweep" is said; CPU time while 2–6 other builds shared the two
+//! cores, load average 2–3). None of them is kept: the default is unchanged.
+//!
+//! | lead | scene, span | error before → after (m) | CPU |
+//! |---|---|---|---|
+//! | slot on its own kinematic body, moved by `set_next_kinematic_position` instead of re-anchoring the joint | question 1, 0–30 s | 8.2e-7 → 1.5e-5 (at t = 1 s, handle 222) | 0.52 → 0.62 s |
+//! | the same | serpentine 0–10 s / question 4 −3–16 s | 2.07e-4 → 2.04e-4 / 2.71e-3 → 3.26e-3 | about the same |
+//! | rapier patched to warm-start every joint before solving any, coefficient 1 / 0.8 | serpentine 0–10 s, 1 sweep | 5.46e-3 → flies apart (144 m / 61 m) | |
+//! | the same, coefficient 0.7 / 0.5 / 0.3 | serpentine 0–10 s, 1 sweep | 5.46e-3 → 8.1e-2 / 4.3e-3 / 1.9e-2 | |
+//! | the same, coefficient 0.5 | serpentine 0–10 s / question 4 −3–16 s | 2.07e-4 → 1.06e-4 / 2.71e-3 → 5.08e-3 | |
+//! | the same, coefficient 1, 4 or 16 stabilisation sweeps | serpentine 0–10 s, 1 sweep | flies apart (54 m, 7.7 m) | |
+//! | rapier patched to solve every joint serially in insertion order (hinges head to tail, then the slots) | serpentine 0–10 s, 1 sweep / with the control | 5.46e-3 → 5.43e-3 / 2.07e-4 → 2.05e-4 | |
+//! | the same | question 4 −3–16 s / question 1 0–30 s | 2.71e-3 → 2.70e-3 / 8.2e-7 → 2.1e-6 | q1 0.52 → 0.79 s |
+//!
+//! **Kinematic slot bodies** do not stop rapier rebuilding its joint layout:
+//! `JointConstraintBuilderSimd::generate` (3.9 %) and the re-colouring in
+//! `group_interactions` (2.6 %) stay in the profile (perf, question 1), so a
+//! moved kinematic body invalidates the layout as a modified joint does,
+//! while the 223 extra solver bodies and an `atan2` per slot cost 17 %. The
+//! moving slot line (interpolated over the substeps from the last anchor
+//! pose) is also less accurate than a fixed one at the step's end.
+//!
+//! **Where rapier loses the warm start** (rapier2d-f64 0.36.1, read and
+//! measured): the warm impulse is applied right before the row's own solve
+//! (`staged_island_solver/solve.rs`), which undoes it, and a chain of boxes
+//! hanging at rest under gravity (120 Hz, 4 substeps, 1 sweep, 2 s) shows
+//! the same sag with the warm start off and on for 20, 40, 64, 70, 130 and
+//! 300 boxes (8.5e-3 m for 20, 1.27 m for 300), as on the dragon
+//! (`tests/engine_warm_start.rs`). For 10 and 100 boxes it does act, and
+//! there it is unstable: 10 boxes sag 2.1e-3 m with it off, 1.1e-3 m at
+//! coefficient 0.5, and at 0.9 or 1 the chain flies apart (100 boxes the
+//! same way); why those two lengths, in rapier's joint colouring and
+//! chunking, was not found. A patched rapier that applies every joint's
+//! warm impulse in a stage of its own before the first sweep (a 30-line
+//! change to `staged_island_solver/solve.rs`) made the warm start act on the
+//! dragon, with the results in the table: unstable at coefficients of 0.7
+//! and more, mixed at 0.5. The cause is what rapier stores: two 1 kg boxes
+//! hanging one under the other from a fixed body (Δt = 0.01 s, g = 10 m/s²,
+//! 1 substep, warm start on, unpatched) have joint impulses of 0.25 and
+//! 0.15 N·s in the step after their first, at rest, where holding them
+//! needs 0.2 and 0.1: the stored impulse carries the position correction of
+//! the step before (rapier's joints close a gap in one substep, 1e6 Hz), and
+//! warm-starting it applies that correction again, the integral loop
+//! described above for the warm start done by hand (`tests/engine_probe.rs`:
+//! `rapier_hanging_chain_settles`, `rapier_stored_joint_impulse_of_a_hanging_box`).
+//! So the patch was not kept: fixing the lost warm start does not fix the error.
+//!
+//! **Solve order** cannot help the slow mode either: for a chain's
+//! (consistently ordered, tridiagonal) system, Gauss–Seidel in the natural
+//! order and in red–black colours have the same spectral radius (Young's
+//! theorem, Young 1971, *Iterative Solution of Large Linear Systems*, ch. 5),
+//! and the serial head-to-tail solve measured the same to 1 %, for 50 % more
+//! CPU (no SIMD).
+//!
+//! **Re-tuning the error control** (largest sweep count; the residual target
+//! 1e-6 m, or 1e-7 m): it saturates off the spiral, so the target changes
+//! nothing and only the ceiling matters. Question 4 −3–16 s raised 2,230 of
+//! 2,280 steps (the control never retakes a step; see below), the
+//! serpentine's first 30 s 3,597 of 3,600:
+//!
+//! | most sweeps | question 4 −3–16 s: position (m) / speed (m/s) / engine wall (s) | serpentine 0–30 s: position / speed / wall |
+//! |---|---|---|
+//! | 32 (the default) | 2.71e-3 / 0.137 / 1.2 | 2.51e-4 / 4.4e-3 / 3.9 |
+//! | 32, target 1e-7 m | 2.71e-3 / 0.137 / 1.4 | 2.51e-4 / 4.4e-3 / 3.8 |
+//! | 64 | 4.22e-3 / 0.030 / 2.1 | 9.6e-5 / 9.6e-4 / 7.5 |
+//! | 128 | 7.05e-4 / 0.075 / 4.0 | 5.7e-5 / 9.6e-4 / 14.0 |
+//!
+//! Question 4's error does not even fall steadily with the sweeps. Sampled
+//! every 0.25 s (the tables above sample whole seconds) it stays below
+//! 2.4e-4 m until t = 9.5 s, then jumps to 2.4e-3 m at 9.75 s and swings
+//! between 5e-4 and 4.9e-3 m (at 12.75 s) to the end of the turnaround, at
+//! the tail, with every handle within 2.2e-7 m of the path and the tail's
+//! speed 13 % high at t = 13 s: a longitudinal ringing of the chain set off
+//! just after the head passes from the S-curve's first arc into the second
+//! (t = 9.08 s, two thirds of its 13.62 m, where the curvature reverses and
+//! doubles), which the unconverged rows (springs without
+//! damping) do not let die out.
 //!
 //! # The control
 //!

@@ -54,6 +54,9 @@ pub struct EngineSettings {
     /// solved, which undoes it (see `adaptive.rs`); on, question 1 gave the
     /// same errors to every printed digit and took 16 % more CPU
     /// (`tests/engine_warm_start.rs` checks that it still changes nothing).
+    /// Made to act (rapier patched to apply every warm impulse before the
+    /// first sweep), it is unstable at coefficients of 0.7 and more (the
+    /// stored impulses carry the last position correction; `adaptive.rs`).
     pub warmstart_joints: bool,
     /// Fewest Gauss–Seidel sweeps per substep (rapier's
     /// `num_internal_pgs_iterations`), where every step starts (default: `1`).
