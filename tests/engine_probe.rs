@@ -103,6 +103,44 @@ fn probe() {
     }
 }
 
+/// Inserts a fixed body at the origin and `n` boxes 1 m long (density 1)
+/// in a straight line from it at angle `angle` (rad), each pinned to the one
+/// before by a revolute joint at their shared end, the first to the fixed
+/// body; returns the boxes, first to last.
+fn chain_of_boxes(
+    w: &mut rapier2d_f64::prelude::PhysicsWorld,
+    n: usize,
+    angle: f64,
+) -> Vec<rapier2d_f64::prelude::RigidBodyHandle> {
+    use rapier2d_f64::prelude::*;
+    let ground = w.insert_body(RigidBodyBuilder::fixed());
+    let dir = Vector::new(angle.cos(), angle.sin());
+    let mut prev = ground;
+    let mut boxes = Vec::with_capacity(n);
+    for k in 0..n {
+        let (b, _) = w.insert(
+            RigidBodyBuilder::dynamic()
+                .translation(dir * (k as f64 + 0.5))
+                .rotation(angle)
+                .can_sleep(false),
+            ColliderBuilder::cuboid(0.5, 0.05).density(1.0),
+        );
+        let anchor1 = if k == 0 { Vector::ZERO } else { Vector::new(0.5, 0.0) };
+        w.impulse_joints.insert(
+            prev,
+            b,
+            RevoluteJointBuilder::new()
+                .local_anchor1(anchor1)
+                .local_anchor2(Vector::new(-0.5, 0.0))
+                .contacts_enabled(false),
+            true,
+        );
+        prev = b;
+        boxes.push(b);
+    }
+    boxes
+}
+
 /// Does rapier 0.36 use joint warm starting at all? A chain of 20 boxes
 /// hanging from a fixed body under gravity, stepped with
 /// `warmstart_coefficient` 1 and 0: if joint impulses were carried between
@@ -116,29 +154,11 @@ fn rapier_joint_warm_start_changes_a_hanging_chain() {
         w.gravity = Vector::new(0.0, -9.81);
         w.integration_parameters.warmstart_joints = warm;
         w.integration_parameters.warmstart_coefficient = coeff;
-        let ground = w.insert_body(RigidBodyBuilder::fixed());
-        let mut prev = ground;
-        for k in 0..20 {
-            let (b, _) = w.insert(
-                RigidBodyBuilder::dynamic().translation(Vector::new(k as f64 + 0.5, 0.0)),
-                ColliderBuilder::cuboid(0.5, 0.05).density(1.0),
-            );
-            let anchor1 = if k == 0 { Vector::ZERO } else { Vector::new(0.5, 0.0) };
-            w.impulse_joints.insert(
-                prev,
-                b,
-                RevoluteJointBuilder::new()
-                    .local_anchor1(anchor1)
-                    .local_anchor2(Vector::new(-0.5, 0.0))
-                    .contacts_enabled(false),
-                true,
-            );
-            prev = b;
-        }
+        let boxes = chain_of_boxes(&mut w, 20, 0.0);
         for _ in 0..200 {
             w.step();
         }
-        w.bodies[prev].translation()
+        w.bodies[boxes[19]].translation()
     };
     println!("warm 1: {:?}", run(1.0, true));
     println!("warm 0: {:?}", run(0.0, true));
@@ -149,6 +169,7 @@ fn rapier_joint_warm_start_changes_a_hanging_chain() {
 /// gravity, started at rest in its equilibrium pose: the tail's sag below
 /// its exact place and the largest speed after 2 s, with rapier's joint warm
 /// start on and off (`PROBE_SUB` substeps, `PROBE_PGS` sweeps, 120 Hz).
+/// Unpatched rapier gives the same with it on and off for 10 to 300 boxes.
 #[test]
 #[ignore = "measurement"]
 fn rapier_hanging_chain_settles() {
@@ -164,34 +185,11 @@ fn rapier_hanging_chain_settles() {
         w.integration_parameters.num_internal_pgs_iterations = pgs;
         w.integration_parameters.warmstart_joints = warm;
         w.integration_parameters.warmstart_coefficient = coeff;
-        let ground = w.insert_body(RigidBodyBuilder::fixed());
-        let mut prev = ground;
-        let mut bodies = vec![];
-        for k in 0..n {
-            let (b, _) = w.insert(
-                RigidBodyBuilder::dynamic()
-                    .translation(Vector::new(0.0, -(k as f64) - 0.5))
-                    .rotation(-std::f64::consts::FRAC_PI_2)
-                    .can_sleep(false),
-                ColliderBuilder::cuboid(0.5, 0.05).density(1.0),
-            );
-            let anchor1 = if k == 0 { Vector::ZERO } else { Vector::new(0.5, 0.0) };
-            w.impulse_joints.insert(
-                prev,
-                b,
-                RevoluteJointBuilder::new()
-                    .local_anchor1(anchor1)
-                    .local_anchor2(Vector::new(-0.5, 0.0))
-                    .contacts_enabled(false),
-                true,
-            );
-            prev = b;
-            bodies.push(b);
-        }
+        let bodies = chain_of_boxes(&mut w, n, -std::f64::consts::FRAC_PI_2);
         for _ in 0..240 {
             w.step();
         }
-        let tail = w.bodies[prev].translation();
+        let tail = w.bodies[bodies[n - 1]].translation();
         let vmax = bodies
             .iter()
             .map(|&b| w.bodies[b].linvel().length())
@@ -206,8 +204,10 @@ fn rapier_hanging_chain_settles() {
 
 /// The impulses rapier stores in the two joints of two 1 kg boxes hanging
 /// under gravity from a fixed body (at rest they would be 2 m g Δt and
-/// m g Δt per substep), step by step, with the joint warm start off and on:
-/// the stored impulse carries the position correction of the step before.
+/// m g Δt per substep), step by step, with the joint warm start off and on.
+/// With rapier patched so that its warm start acts (`src/engine/adaptive.rs`)
+/// the stored impulse is seen to carry the position correction of the step
+/// before; unpatched, both runs agree to round-off.
 #[test]
 #[ignore = "measurement"]
 fn rapier_stored_joint_impulse_of_a_hanging_box() {

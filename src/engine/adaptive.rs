@@ -30,9 +30,8 @@
 //! 0, the stored impulses multiplied by 1000 before each step: the serpentine's
 //! first 10 s give 5.458e-3 m in every case, to every printed digit; a chain of
 //! 20 boxes hanging under gravity ends at the same point to 1e-14 m
-//! (`tests/engine_probe.rs`). (Where rapier's warm start does act, on some
-//! short chains or with rapier patched, it makes the chain fly apart: see
-//! the leads measured below.)
+//! (`tests/engine_probe.rs`). (Made to act, with rapier patched, it makes
+//! the chain fly apart: see the leads measured below.)
 //!
 //! What else was measured (serpentine, first 10 or 30 s, 120 Hz, 4 substeps,
 //! 1 sweep unless said; largest handle error against the analytic model):
@@ -118,10 +117,10 @@
 //!
 //! # The leads of issue 11, measured again (15 December 2026)
 //!
-//! Four remedies were proposed after the measurements above; each was built
-//! and measured on the dragon (120 Hz, 4 substeps, the error control on
-//! unless "1 sweep" is said; CPU time while 2–6 other builds shared the two
-//! cores, load average 2–3). None of them is kept: the default is unchanged.
+//! Four remedies were proposed after the measurements above, and a fifth
+//! was tried; each was built and measured on the dragon (120 Hz, 4
+//! substeps, the error control on unless "1 sweep" is said; CPU time while
+//! 2–6 other builds shared the two cores, load average 2–3). None of them is kept: the default is unchanged.
 //!
 //! | lead | scene, span | error before → after (m) | CPU |
 //! |---|---|---|---|
@@ -133,6 +132,8 @@
 //! | the same, coefficient 1, 4 or 16 stabilisation sweeps | serpentine 0–10 s, 1 sweep | flies apart (54 m, 7.7 m) | |
 //! | rapier patched to solve every joint serially in insertion order (hinges head to tail, then the slots) | serpentine 0–10 s, 1 sweep / with the control | 5.46e-3 → 5.43e-3 / 2.07e-4 → 2.05e-4 | |
 //! | the same | question 4 −3–16 s / question 1 0–30 s | 2.71e-3 → 2.70e-3 / 8.2e-7 → 2.1e-6 | q1 0.52 → 0.79 s |
+//! | a motor on each slot's free axis, damping the handle's speed towards its own extrapolated speed v + aΔt, rate 1 / 10 / 100 s⁻¹ | serpentine 0–10 s, 1 sweep | 5.46e-3 → 5.43e-3 / 5.21e-3 / flies apart (39 m) | |
+//! | the same, rate 10 / 30 s⁻¹ | question 4 −3–16 s | 2.71e-3 → 2.16e-3 / 3.08e-3 | |
 //!
 //! **Kinematic slot bodies** do not stop rapier rebuilding its joint layout:
 //! `JointConstraintBuilderSimd::generate` (3.9 %) and the re-colouring in
@@ -144,27 +145,27 @@
 //!
 //! **Where rapier loses the warm start** (rapier2d-f64 0.36.1, read and
 //! measured): the warm impulse is applied right before the row's own solve
-//! (`staged_island_solver/solve.rs`), which undoes it, and a chain of boxes
-//! hanging at rest under gravity (120 Hz, 4 substeps, 1 sweep, 2 s) shows
-//! the same sag with the warm start off and on for 20, 40, 64, 70, 130 and
-//! 300 boxes (8.5e-3 m for 20, 1.27 m for 300), as on the dragon
-//! (`tests/engine_warm_start.rs`). For 10 and 100 boxes it does act, and
-//! there it is unstable: 10 boxes sag 2.1e-3 m with it off, 1.1e-3 m at
-//! coefficient 0.5, and at 0.9 or 1 the chain flies apart (100 boxes the
-//! same way); why those two lengths, in rapier's joint colouring and
-//! chunking, was not found. A patched rapier that applies every joint's
-//! warm impulse in a stage of its own before the first sweep (a 30-line
-//! change to `staged_island_solver/solve.rs`) made the warm start act on the
-//! dragon, with the results in the table: unstable at coefficients of 0.7
-//! and more, mixed at 0.5. The cause is what rapier stores: two 1 kg boxes
-//! hanging one under the other from a fixed body (Δt = 0.01 s, g = 10 m/s²,
-//! 1 substep, warm start on, unpatched) have joint impulses of 0.25 and
-//! 0.15 N·s in the step after their first, at rest, where holding them
-//! needs 0.2 and 0.1: the stored impulse carries the position correction of
-//! the step before (rapier's joints close a gap in one substep, 1e6 Hz), and
-//! warm-starting it applies that correction again, the integral loop
-//! described above for the warm start done by hand (`tests/engine_probe.rs`:
-//! `rapier_hanging_chain_settles`, `rapier_stored_joint_impulse_of_a_hanging_box`).
+//! (`staged_island_solver/solve.rs`), and that solve, an exact projection
+//! along the direction the warm impulse moved the velocities, undoes it. A
+//! chain of boxes hanging at rest under gravity (120 Hz, 4 substeps, 1
+//! sweep, 2 s) sags the same with the warm start off and on, to every
+//! printed digit, for 10, 20, 100 and 300 boxes (2.1e-3, 8.5e-3, 0.35 and
+//! 1.27 m), as the dragon does (`tests/engine_warm_start.rs`). A patched
+//! rapier that applies every joint's warm impulse in a stage of its own
+//! before the first sweep (a 30-line change to that file) makes it act:
+//! at coefficient 0.5 the sag halves for every length (1.1e-3, 4.2e-3,
+//! 0.17, 0.28 m), at 0.9 and 1 every one of the chains flies apart, and on
+//! the dragon it gave the results in the table. The cause is what rapier
+//! stores: two 1 kg boxes hanging one under the other from a fixed body
+//! (Δt = 0.01 s, g = 10 m/s², 1 substep, patched, warm start on) store joint
+//! impulses of 0.25 and 0.15 N·s in the step after their first, at rest,
+//! where holding them needs 0.2 and 0.1: the stored impulse carries the
+//! position correction of the step before (rapier's joints close a gap in
+//! one substep, 1e6 Hz), and warm-starting it applies that correction
+//! again, the integral loop described above for the warm start done by hand
+//! (`tests/engine_probe.rs`: `rapier_hanging_chain_settles`,
+//! `rapier_stored_joint_impulse_of_a_hanging_box`, the latter two run
+//! against the patched copy, unpatched they show no effect).
 //! So the patch was not kept: fixing the lost warm start does not fix the error.
 //!
 //! **Solve order** cannot help the slow mode either: for a chain's
