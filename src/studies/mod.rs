@@ -5,18 +5,25 @@
 //! - [`turnaround`] (question 4): the S-curve, its trajectory table, and
 //!   whether another S-curve is shorter;
 //! - [`speed_limit`] (question 5): the largest head speed that keeps every
-//!   handle at or below a speed limit.
+//!   handle at or below a speed limit;
+//! - [`turnaround_design()`] (issue 16): the S-curve of least passage time
+//!   under the speed limit, collision-free and followable.
 
 mod clearance;
 pub mod min_pitch;
 pub mod speed_limit;
 pub mod turnaround;
+pub mod turnaround_design;
 
 pub use self::clearance::{window_clearance, ClearanceOptions, WindowClearance};
 pub use self::min_pitch::{coil_in_clearance, min_pitch, Clearance, MinPitchOptions, MinPitchResult};
 pub use self::speed_limit::{max_head_speed, SpeedLimitOptions, SpeedLimitResult};
 pub use self::turnaround::{
     q4_trajectory, shortening_study, ShorteningOptions, ShorteningRow, ShorteningStudy, TurnaroundTrajectory,
+};
+pub use self::turnaround_design::{
+    evaluate_design, passage_time, turnaround_design, Binding, DesignPoint, DesignVerdict, PassageTime,
+    TurnaroundDesign, TurnaroundDesignOptions,
 };
 
 use crate::analytic::{Discontinuity, ModelError};
@@ -36,6 +43,15 @@ pub enum StudyError {
     /// figure of its speeds means anything.
     #[error("the dragon cannot follow the path: {0}")]
     Discontinuous(Discontinuity),
+    /// The turnaround designer found no feasible design to start from.
+    #[error("no design of the family is feasible: all {tried} designs of the starting grid and the front collide, leave the circle or cannot be followed")]
+    NoFeasibleDesign {
+        /// Designs tried.
+        tried: usize,
+    },
+    /// The optimiser itself failed (a numerical failure; should not happen).
+    #[error("the optimiser failed: {0}")]
+    Optimiser(&'static str),
     /// A search found no sign change where one was needed.
     #[error("{what}: no sign change on [{lo}, {hi}]")]
     NoBracket {
