@@ -37,6 +37,8 @@ pub enum StudyFigures {
     MaxHeadSpeed(MaxHeadSpeedFigures),
     /// Question 5 from the engine's body velocities.
     EngineMaxHeadSpeed(EngineMaxHeadSpeedFigures),
+    /// Issue 16: the turnaround designer.
+    TurnaroundDesign(TurnaroundDesignFigures),
 }
 
 /// A clearance of the coil-in spiral at one pitch (question 3).
@@ -223,6 +225,53 @@ pub struct EngineMaxHeadSpeedFigures {
     pub analytic_max_head_speed: MeterPerSecond,
     /// The limit (m/s).
     pub speed_limit: MeterPerSecond,
+}
+
+/// One S-curve design of the turnaround designer (issue 16).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DesignFigures {
+    /// Entry radius (m).
+    pub entry_radius: Meter,
+    /// Ratio R1/R2.
+    pub ratio: f64,
+    /// Arc radii R1, R2 (m).
+    pub radii: [Meter; 2],
+    /// S-curve length (m).
+    pub length: Meter,
+    /// The passage: head arc lengths (m) from and to, s = 0 at the S-curve's start.
+    pub passage: [Meter; 2],
+    /// Least passage time (s) under the limit (`null` unless feasible).
+    pub passage_time: Option<Second>,
+    /// Passage time (s) at the largest constant head speed (`null` unless feasible).
+    pub constant_speed_time: Option<Second>,
+    /// Smallest board gap over the passage (m; `null` if the chain cannot follow).
+    pub min_gap: Option<Meter>,
+    /// The closest pair then (0-based; written from 1).
+    #[serde(serialize_with = "maybe_boards_from_one")]
+    pub min_gap_boards: Option<(usize, usize)>,
+    /// `feasible`, `outside_circle`, `not_followable` or `collision`.
+    pub verdict: &'static str,
+}
+
+/// Issue 16: the S-curve of least passage time, what binds it, and the
+/// contest's design beside it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TurnaroundDesignFigures {
+    /// The best design found.
+    pub optimum: DesignFigures,
+    /// What binds it, in words.
+    pub binding: String,
+    /// The contest's design (entry on the circle, ratio 2) on the same passage definition.
+    pub contest: DesignFigures,
+    /// What the passage time is: `min_passage_time` or, as a stand-in,
+    /// `constant_speed_time`.
+    pub objective: &'static str,
+    /// Designs evaluated.
+    pub evaluations: usize,
+    /// Nelder–Mead iterations.
+    pub iterations: u64,
+    /// Points on the front (`design_front.csv` has them with the grid).
+    pub front_points: usize,
 }
 
 /// How the engine's error control used rapier's Gauss–Seidel sweeps.

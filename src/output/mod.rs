@@ -7,6 +7,7 @@ mod animate;
 mod comparison;
 mod config;
 mod csv;
+mod design_front;
 mod dir;
 mod figures;
 mod file;
@@ -25,24 +26,25 @@ pub use self::animate::{
 pub use self::comparison::{comparison_files, human_comparison, ComparePitchCheck, CompareSummary, CompareSweeps};
 pub use self::config::{Labels, OutputConfig};
 pub use self::csv::trajectory_csv;
+pub use self::design_front::{design_front_csv, DesignRow, DESIGN_FRONT_HEADER};
 pub(crate) use self::dir::kind;
 pub use self::dir::{
     check_name, check_out_folder, with_out_lock, write_report, write_reports, OutputError, ReportFolder, LOCK_FILE,
     LOCK_WAIT, MAX_NAME_BYTES,
 };
 pub use self::figures::{
-    ClearanceFigures, EngineMaxHeadSpeedFigures, EngineMinPitchFigures, EnginePitchVerdict, EngineRunFigures, GridPeak,
-    MaxHeadSpeedFigures, MinPitchFigures, SCurveFigures, ScanRow, ShorteningFigures, StudyFigures, SweepFigures,
-    TurnaroundFigures,
+    ClearanceFigures, DesignFigures, EngineMaxHeadSpeedFigures, EngineMinPitchFigures, EnginePitchVerdict,
+    EngineRunFigures, GridPeak, MaxHeadSpeedFigures, MinPitchFigures, SCurveFigures, ScanRow, ShorteningFigures,
+    StudyFigures, SweepFigures, TurnaroundDesignFigures, TurnaroundFigures,
 };
 pub use self::file::{file_target, write_file_atomic};
 pub use self::files::{report_files, scene_files, FileOptions, FilesError};
 pub use self::loads::{loads_csv, loads_summary, loads_text, side_name};
 pub use self::plot::{
-    clearance_plot, dragon_picture, error_plot, force_heatmap, force_picture, picture_handles, report_pictures,
-    shortening_plot, speed_heatmap, speed_ratio_plot, study_pictures, sweep_plot, trajectory_plot, DragonPicture,
-    ImageFormat, Mark, PlotError, SCurveMarks, ShorteningPoint, SpeedRatios, StudyDragon, StudyPlot, SweepSeries,
-    DEFAULT_PICTURE_SIZE, HIGHLIGHT_FILL, LEVELS,
+    clearance_plot, design_front_plot, dragon_picture, error_plot, force_heatmap, force_picture, picture_handles,
+    report_pictures, shortening_plot, speed_heatmap, speed_ratio_plot, study_pictures, sweep_plot, trajectory_plot,
+    DragonPicture, ImageFormat, Mark, PlotError, SCurveMarks, ShorteningPoint, SpeedRatios, StudyDragon, StudyPlot,
+    SweepSeries, DEFAULT_PICTURE_SIZE, HIGHLIGHT_FILL, LEVELS,
 };
 pub use self::scan::scan_csv;
 pub use self::summary::{human_summary, summary_json};

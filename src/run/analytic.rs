@@ -40,6 +40,9 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
         Study::MinPitch { options } => min_pitch_study(scene, options, &mut report)?,
         Study::MaxHeadSpeed { options, path } => speed_limit(scene, &path.0, options, &mut report)?,
         Study::FirstContact { .. } => contact(scene, &model, &mut report)?,
+        Study::TurnaroundDesign { options } => {
+            super::turnaround_design::turnaround_design_study(scene, options, &mut report)?
+        }
     }
     for st in report.states.iter().chain(report.contact.as_ref().map(|c| &c.state)) {
         check_chain(scene, st)?;

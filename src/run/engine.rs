@@ -120,6 +120,9 @@ pub fn run_engine_with_progress(
             trajectory(&mut run, report_times, progress, &mut report)?
         }
         Study::FirstContact { .. } => contact(&mut run, progress, &mut report)?,
+        Study::TurnaroundDesign { .. } => {
+            return Err(scene.error("study", "the TurnaroundDesign study runs in the analytic model only"))
+        }
     }
     if scene.outputs.loads && !report.states.is_empty() {
         engine_loads(scene, cancel, &mut report)?;

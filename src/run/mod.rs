@@ -17,6 +17,7 @@ mod errors;
 mod loads;
 mod pictures;
 mod report;
+mod turnaround_design;
 
 pub use self::analytic::run_analytic;
 pub use self::checks::{check_chain, check_continuous, check_start_clear, CHORD_TOLERANCE};

@@ -10,7 +10,7 @@ use crate::path::Path;
 use crate::path::{CompositePath, SCurve};
 use crate::scene::config::PathConfig;
 use crate::scene::locate_field;
-use crate::studies::{MinPitchOptions, ShorteningOptions, SpeedLimitOptions};
+use crate::studies::{MinPitchOptions, ShorteningOptions, SpeedLimitOptions, TurnaroundDesignOptions};
 use crate::units::{MeterPerSecond, Second};
 use std::fmt;
 use std::sync::Arc;
@@ -102,6 +102,11 @@ pub enum Study {
         /// The turnaround it runs on: the scene's path, built and checked once.
         path: TurnaroundPath,
     },
+    /// Issue 16's turnaround designer.
+    TurnaroundDesign {
+        /// Its settings (the family on the scene's pitch and circle).
+        options: TurnaroundDesignOptions,
+    },
 }
 
 /// A turnaround's composite path shared by the scene and its study (equal
@@ -134,6 +139,7 @@ impl Study {
             Study::MinPitch { .. } => "min_pitch",
             Study::Turnaround { .. } => "turnaround",
             Study::MaxHeadSpeed { .. } => "max_head_speed",
+            Study::TurnaroundDesign { .. } => "turnaround_design",
         }
     }
     /// Handles shown in summaries.
@@ -142,7 +148,7 @@ impl Study {
             Study::Trajectory { report_handles, .. }
             | Study::FirstContact { report_handles }
             | Study::Turnaround { report_handles, .. } => report_handles,
-            Study::MinPitch { .. } | Study::MaxHeadSpeed { .. } => &[],
+            Study::MinPitch { .. } | Study::MaxHeadSpeed { .. } | Study::TurnaroundDesign { .. } => &[],
         }
     }
 }

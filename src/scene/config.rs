@@ -365,6 +365,75 @@ pub enum StudyConfig {
         #[serde(default = "default_speed_limit")]
         speed_limit: f64,
     },
+    /// Issue 16 on a `Turnaround` path (its pitch and circle): the S-curve
+    /// of least passage time under the speed limit that is collision-free
+    /// and that the chain can follow, found by Nelder–Mead over entry radius
+    /// × ratio, and the front of length against passage time against
+    /// clearance (`design_front.csv`). The passage of a design: the head from
+    /// `lead` m before the S-curve to `trail` m after its end.
+    TurnaroundDesign {
+        /// Bounds (m) of the entry radius, the upper at most the circle's (default: `(2.5, 4.5)`).
+        #[serde(default = "default_design_entry_radius")]
+        entry_radius: (f64, f64),
+        /// Bounds of the ratio R1/R2 (default: `(0.5, 4.0)`).
+        #[serde(default = "default_design_ratio")]
+        ratio: (f64, f64),
+        /// The speed no handle may exceed (m/s) (default: `2.0`).
+        #[serde(default = "default_speed_limit")]
+        speed_limit: f64,
+        /// Largest head speed (m/s) (default: none).
+        #[serde(default)]
+        head_speed_limit: Option<f64>,
+        /// Largest head acceleration (m/s²) (default: none).
+        #[serde(default)]
+        head_accel_limit: Option<f64>,
+        /// Arc length (m) of the passage before the S-curve (default: `100.0`).
+        #[serde(default = "default_design_lead")]
+        lead: f64,
+        /// Arc length (m) of the passage after the S-curve's end (default: `100.0`).
+        #[serde(default = "default_design_lead")]
+        trail: f64,
+        /// Points of the starting grid along (entry radius, ratio) (default: `(4, 4)`).
+        #[serde(default = "default_design_grid")]
+        start_grid: (usize, usize),
+        /// Accuracy of the optimum in normalised coordinates (default: `2e-4`).
+        #[serde(default = "default_design_tolerance")]
+        tolerance: f64,
+        /// Nelder–Mead stops when its simplex's passage times spread less (s) (default: `1e-2`).
+        #[serde(default = "default_design_time_tolerance")]
+        time_tolerance: f64,
+        /// Largest number of Nelder–Mead iterations (default: `60`).
+        #[serde(default = "default_design_iterations")]
+        max_iterations: u64,
+        /// Entry radii sampled for the front (default: `7`).
+        #[serde(default = "default_design_front")]
+        front_samples: usize,
+    },
+}
+
+fn default_design_entry_radius() -> (f64, f64) {
+    (2.5, 4.5)
+}
+fn default_design_ratio() -> (f64, f64) {
+    (0.5, 4.0)
+}
+fn default_design_lead() -> f64 {
+    100.0
+}
+fn default_design_grid() -> (usize, usize) {
+    (4, 4)
+}
+fn default_design_tolerance() -> f64 {
+    2e-4
+}
+fn default_design_time_tolerance() -> f64 {
+    1e-2
+}
+fn default_design_iterations() -> u64 {
+    60
+}
+fn default_design_front() -> usize {
+    7
 }
 
 fn default_scan() -> (f64, f64) {

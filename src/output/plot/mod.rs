@@ -8,6 +8,7 @@
 
 mod clearance;
 mod clip;
+mod design_front;
 mod dragon;
 mod figure;
 mod forces;
@@ -20,6 +21,7 @@ mod study;
 mod sweep;
 
 pub use self::clearance::clearance_plot;
+pub use self::design_front::design_front_plot;
 pub(crate) use self::dragon::path_around;
 pub use self::dragon::{dragon_picture, DragonPicture, Mark, HIGHLIGHT_FILL};
 #[cfg(test)]

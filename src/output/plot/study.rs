@@ -88,6 +88,11 @@ pub enum StudyPlot {
         /// The dragon at the peak instant, the fastest board red.
         dragon: StudyDragon,
     },
+    /// Issue 16's turnaround designer: the rows of `design_front.csv`.
+    TurnaroundDesign {
+        /// Grid, front, contest and optimum designs.
+        rows: Vec<crate::output::DesignRow>,
+    },
 }
 
 fn dragon_file(
@@ -142,7 +147,8 @@ fn scurve_marks(scurve: &SCurveMarks) -> Vec<Mark> {
 
 /// The study's own pictures as (file name, bytes), in `format`:
 /// `clearance` and `dragon_critical` (question 3); `scurve` and
-/// `shortening` (question 4); `speed_ratios` and `dragon_peak` (question 5).
+/// `shortening` (question 4); `speed_ratios` and `dragon_peak` (question 5);
+/// `design_front` (the turnaround designer).
 pub fn study_pictures(
     plot: &StudyPlot,
     dragon: &DragonSpec,
@@ -184,6 +190,12 @@ pub fn study_pictures(
                     shortening_plot(shortening, format, (1000, 700))?,
                 ));
             }
+        }
+        StudyPlot::TurnaroundDesign { rows } => {
+            files.push((
+                format!("design_front.{ext}"),
+                super::design_front::design_front_plot(rows, format, (1200, 800))?,
+            ));
         }
         StudyPlot::MaxHeadSpeed { speeds, dragon: d } => {
             files.push((

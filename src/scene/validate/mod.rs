@@ -8,6 +8,7 @@ mod dragon;
 mod engine;
 mod path;
 mod study;
+mod turnaround_design;
 
 use super::checked::{invalid, turn_field, Scene, SceneError};
 use crate::dragon::DragonSpec;

@@ -73,6 +73,7 @@ impl Checker<'_> {
                     path: TurnaroundPath(turnaround.clone()),
                 }
             }
+            StudyConfig::TurnaroundDesign { .. } => self.turnaround_design(&c.study, scurve)?,
         })
     }
 
