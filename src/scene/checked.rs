@@ -4,13 +4,13 @@
 
 use crate::dragon::DragonSpec;
 use crate::engine::EngineSettings;
-use crate::motion::HeadIntegrator;
+use crate::motion::{HeadIntegrator, SpeedProfile};
 use crate::output::OutputConfig;
 use crate::path::Path;
 use crate::path::{CompositePath, SCurve};
 use crate::scene::config::PathConfig;
 use crate::scene::locate_field;
-use crate::studies::{MinPitchOptions, ShorteningOptions, SpeedLimitOptions, TurnaroundDesignOptions};
+use crate::studies::{MinPitchOptions, PassageOptions, ShorteningOptions, SpeedLimitOptions, TurnaroundDesignOptions};
 use crate::units::{MeterPerSecond, Second};
 use std::fmt;
 use std::sync::Arc;
@@ -102,6 +102,11 @@ pub enum Study {
         /// The turnaround it runs on: the scene's path, built and checked once.
         path: TurnaroundPath,
     },
+    /// Issue 16's fastest passage on the scene's path.
+    FastestPassage {
+        /// Study settings (on a turnaround, `coil_in_end` is `Some(0.0)`).
+        options: PassageOptions,
+    },
     /// Issue 16's turnaround designer.
     TurnaroundDesign {
         /// Its settings (the family on the scene's pitch and circle).
@@ -139,6 +144,7 @@ impl Study {
             Study::MinPitch { .. } => "min_pitch",
             Study::Turnaround { .. } => "turnaround",
             Study::MaxHeadSpeed { .. } => "max_head_speed",
+            Study::FastestPassage { .. } => "fastest_passage",
             Study::TurnaroundDesign { .. } => "turnaround_design",
         }
     }
@@ -148,7 +154,10 @@ impl Study {
             Study::Trajectory { report_handles, .. }
             | Study::FirstContact { report_handles }
             | Study::Turnaround { report_handles, .. } => report_handles,
-            Study::MinPitch { .. } | Study::MaxHeadSpeed { .. } | Study::TurnaroundDesign { .. } => &[],
+            Study::MinPitch { .. }
+            | Study::MaxHeadSpeed { .. }
+            | Study::FastestPassage { .. }
+            | Study::TurnaroundDesign { .. } => &[],
         }
     }
 }
@@ -174,6 +183,9 @@ pub struct Scene {
     pub head_speed: MeterPerSecond,
     /// Head integrator.
     pub integrator: HeadIntegrator,
+    /// The head's speed profile (`head.profile`), or `None` for the
+    /// constant `head_speed`.
+    pub head_profile: Option<Arc<SpeedProfile>>,
     /// Sample times (s), ascending.
     pub times: Vec<Second>,
     /// End of the time span (s).

@@ -270,6 +270,11 @@ pub struct HeadConfig {
     /// How the head's position in time is computed (default: `ClosedForm`).
     #[serde(default = "default_integrator")]
     pub integrator: HeadIntegrator,
+    /// The head's speed as a profile over arc length or time (default:
+    /// `None`, the constant `speed`). With a profile, `speed` must be left
+    /// out (README, "Variable head speed").
+    #[serde(default)]
+    pub profile: Option<super::head_profile::ProfileConfig>,
 }
 
 fn default_speed() -> f64 {
@@ -365,6 +370,35 @@ pub enum StudyConfig {
         #[serde(default = "default_speed_limit")]
         speed_limit: f64,
     },
+    /// Issue 16 on any path: the time-optimal head speed profile taking the
+    /// head from arc length `from` to `to` with no handle over
+    /// `speed_limit` (on a `Turnaround` path s = 0 where the S-curve starts).
+    FastestPassage {
+        /// Head arc length at the start (m).
+        from: f64,
+        /// Head arc length at the end (m), > `from`.
+        to: f64,
+        /// The speed no handle may exceed (m/s) (default: `2.0`).
+        #[serde(default = "default_speed_limit")]
+        speed_limit: f64,
+        /// The head's own speed limit (m/s) (default: none).
+        #[serde(default)]
+        head_speed_limit: Option<f64>,
+        /// The head's acceleration and braking limit (m/s²) (default: none).
+        #[serde(default)]
+        head_accel_limit: Option<f64>,
+        /// Head speed at `from` (m/s), with an acceleration limit (default:
+        /// as fast as the limit allows).
+        #[serde(default)]
+        start_speed: Option<f64>,
+        /// Head speed at `to` (m/s), with an acceleration limit (default:
+        /// as fast as the limit allows).
+        #[serde(default)]
+        end_speed: Option<f64>,
+        /// Step of the grid of head positions (m) (default: `0.25`).
+        #[serde(default = "default_passage_step")]
+        grid_step: f64,
+    },
     /// Issue 16 on a `Turnaround` path (its pitch and circle): the S-curve
     /// of least passage time under the speed limit that is collision-free
     /// and that the chain can follow, found by Nelder–Mead over entry radius
@@ -411,6 +445,18 @@ pub enum StudyConfig {
     },
 }
 
+fn default_scan() -> (f64, f64) {
+    (0.30, 0.55)
+}
+fn default_scan_step() -> f64 {
+    0.01
+}
+fn default_pitch_tol() -> f64 {
+    1e-9
+}
+fn default_speed_limit() -> f64 {
+    2.0
+}
 fn default_design_entry_radius() -> (f64, f64) {
     (2.5, 4.5)
 }
@@ -435,16 +481,6 @@ fn default_design_iterations() -> u64 {
 fn default_design_front() -> usize {
     7
 }
-
-fn default_scan() -> (f64, f64) {
-    (0.30, 0.55)
-}
-fn default_scan_step() -> f64 {
-    0.01
-}
-fn default_pitch_tol() -> f64 {
-    1e-9
-}
-fn default_speed_limit() -> f64 {
-    2.0
+fn default_passage_step() -> f64 {
+    0.25
 }
