@@ -6,9 +6,9 @@ use crate::output::{DesignFigures, DesignRow, Report, StudyFigures, StudyPlot, T
 use crate::scene::{Scene, SceneError};
 use crate::studies::{turnaround_design, DesignPoint, TurnaroundDesignOptions};
 
-/// What `summary.json` calls the passage time the designer minimised.
-/// The stand-in until the `FastestPassage` study lands.
-const OBJECTIVE: &str = "constant_speed_time";
+/// What `summary.json` calls the passage time the designer minimised: the
+/// `FastestPassage` study's.
+const OBJECTIVE: &str = "min_passage_time";
 
 /// A design as the writers show it.
 fn design_figures(p: &DesignPoint) -> DesignFigures {

@@ -433,7 +433,7 @@ pub enum StudyConfig {
         /// Accuracy of the optimum in normalised coordinates (default: `2e-4`).
         #[serde(default = "default_design_tolerance")]
         tolerance: f64,
-        /// Nelder–Mead stops when its simplex's passage times spread less (s) (default: `1e-2`).
+        /// Nelder–Mead stops when its simplex's passage times spread less (s) (default: `1e-5`).
         #[serde(default = "default_design_time_tolerance")]
         time_tolerance: f64,
         /// Largest number of Nelder–Mead iterations (default: `60`).
@@ -473,7 +473,7 @@ fn default_design_tolerance() -> f64 {
     2e-4
 }
 fn default_design_time_tolerance() -> f64 {
-    1e-2
+    1e-5
 }
 fn default_design_iterations() -> u64 {
     60

@@ -25,10 +25,12 @@
 //! chord tangent to the path), and (3) no two boards touch over the passage:
 //! the smallest gap of [`window_clearance`] is > 0.
 //!
-//! **The objective** is the passage time under the limit, computed by one
-//! function, [`passage_time`]. (Stand-in until the `FastestPassage` study
-//! lands: the constant-speed time (L + lead + trail) · ρ_max / limit, ρ_max
-//! the peak speed ratio of [`max_head_speed`].)
+//! **The objective** is the least passage time under the limit, computed by
+//! one function, [`passage_time`]: the time-optimal head speed profile of
+//! [`fastest_passage`] over the design's passage (the head as fast as
+//! 2 m/s / max_i r_i(s) allows at each s, or the forward–backward profile
+//! under an acceleration limit). The constant-speed time of the same
+//! passage is reported beside it.
 //!
 //! **Method.** A coarse grid (`start_grid`) over (u, w) finds the best
 //! feasible start; Nelder–Mead (the `argmin` crate) minimises the passage
@@ -54,7 +56,7 @@
 
 use super::clearance::{window_clearance, ClearanceOptions};
 use super::turnaround::turnaround_model;
-use super::{max_head_speed, SpeedLimitOptions, StudyError};
+use super::{fastest_passage, PassageOptions, StudyError};
 use crate::analytic::{check_continuity, ContinuityOptions, ModelError};
 use crate::dragon::DragonSpec;
 use crate::numeric::{try_brent_min, Tolerance};
@@ -98,7 +100,7 @@ pub struct TurnaroundDesignOptions {
     /// and its minimum can sit on one).
     pub x_tol: f64,
     /// Nelder–Mead stops when the simplex's passage times spread less than
-    /// this (s) (default: `1e-2`).
+    /// this (s) (default: `1e-5`; passage times are good to 1e-6 s).
     pub f_tol: Second,
     /// Largest number of Nelder–Mead iterations (default: `60`).
     pub max_iters: u64,
@@ -125,7 +127,7 @@ impl Default for TurnaroundDesignOptions {
             trail: 100.0,
             start_grid: (4, 4),
             x_tol: 2e-4,
-            f_tol: 1e-2,
+            f_tol: 1e-5,
             max_iters: 60,
             probe_step: 2e-3,
             front_samples: 7,
@@ -293,9 +295,9 @@ pub struct TurnaroundDesign {
 
 /// The objective: the least time (s) for the head to go from `passage.0` to
 /// `passage.1` (m) on the S-curve `sc`'s path with every handle at or under
-/// `opts.speed_limit`. Stand-in until the `FastestPassage` study lands: the
-/// time at the largest constant head speed ([`max_head_speed`]), capped by
-/// `opts.head_speed_limit`; `opts.head_accel_limit` is not used yet.
+/// `opts.speed_limit` (and the head under its own speed and acceleration
+/// limits, if any): the [`fastest_passage`] study, its grid and tolerances
+/// at their defaults.
 pub fn passage_time(
     dragon: &DragonSpec,
     sc: &SCurve,
@@ -303,19 +305,24 @@ pub fn passage_time(
     opts: &TurnaroundDesignOptions,
 ) -> Result<PassageTime, StudyError> {
     let path = sc.path()?;
-    let speed_opts = SpeedLimitOptions {
-        speed_limit: opts.speed_limit,
-        ..SpeedLimitOptions::default()
-    };
-    let r = max_head_speed(&path, sc.length(), dragon, &speed_opts)?;
-    let v = opts
-        .head_speed_limit
-        .map_or(r.max_head_speed, |h| h.min(r.max_head_speed));
-    let time = (passage.1 - passage.0) / v;
+    let r = fastest_passage(
+        dragon,
+        &path,
+        &PassageOptions {
+            from: passage.0,
+            to: passage.1,
+            speed_limit: opts.speed_limit,
+            head_speed_limit: opts.head_speed_limit,
+            head_accel_limit: opts.head_accel_limit,
+            // A turnaround: handles behind the first on the coil-in spiral are slower than it.
+            coil_in_end: Some(0.0),
+            ..PassageOptions::default()
+        },
+    )?;
     Ok(PassageTime {
-        time,
-        constant_speed_time: time,
-        constant_head_speed: v,
+        time: r.min_passage_time,
+        constant_speed_time: r.constant_speed_time,
+        constant_head_speed: r.constant_speed,
     })
 }
 
@@ -367,8 +374,7 @@ pub fn evaluate_design(
     }
     match passage_time(dragon, &sc, passage, opts) {
         Ok(p) => point.passage_time = Some(p),
-        // The speed study looks past the passage's end (until the tail has
-        // passed the S-curve); a jump there is a design the chain cannot follow.
+        // The passage study checks the chain's continuity too (its own table).
         Err(StudyError::Discontinuous(d)) => point.verdict = DesignVerdict::NotFollowable(d.time(), d.handle()),
         Err(StudyError::Model(ModelError::Chain { t, source })) => {
             point.verdict = DesignVerdict::NotFollowable(t, chain_handle(&source))
