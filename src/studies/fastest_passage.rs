@@ -7,7 +7,7 @@
 //! the head's arc length s (the projection rule is linear in the speeds),
 //! so the fastest admissible head speed at s is the velocity limit curve
 //! v_lim(s) = min(limit / max_i r_i(s), head speed limit) (handle 0 is the
-//! head, r_0 = 1), found and cut at its kinks by [`super::passage_limit`].
+//! head, r_0 = 1), found and cut at its kinks by `passage_limit`.
 //! Without an acceleration limit the profile is v_lim; with one it is the
 //! forward–backward profile of [`super::passage_profile`]. The passage
 //! time T = ∫ ds / v is integrated piece by piece between the kinks.

@@ -7,7 +7,7 @@
 //! spiral at the exit P₂ = −P₁). Two numbers choose one: the entry radius
 //! r = |P₁| (m, on the coil-in spiral, inside the turnaround circle) and the
 //! radius ratio k = R₁/R₂. The S-curve's length L depends on r alone (see
-//! [`crate::path::scurve`]); k only shares R₁ + R₂ between the arcs. The
+//! [`crate::path::SCurve`]); k only shares R₁ + R₂ between the arcs. The
 //! optimiser works in normalised coordinates u = (r − r_lo)/(r_hi − r_lo)
 //! and w = ln(k/k_lo)/ln(k_hi/k_lo), both in [0, 1].
 //!
@@ -27,7 +27,7 @@
 //!
 //! **The objective** is the least passage time under the limit, computed by
 //! one function, [`passage_time`]: the time-optimal head speed profile of
-//! [`fastest_passage`] over the design's passage (the head as fast as
+//! [`fastest_passage()`] over the design's passage (the head as fast as
 //! 2 m/s / max_i r_i(s) allows at each s, or the forward–backward profile
 //! under an acceleration limit). The constant-speed time of the same
 //! passage is reported beside it.
@@ -296,7 +296,7 @@ pub struct TurnaroundDesign {
 /// The objective: the least time (s) for the head to go from `passage.0` to
 /// `passage.1` (m) on the S-curve `sc`'s path with every handle at or under
 /// `opts.speed_limit` (and the head under its own speed and acceleration
-/// limits, if any): the [`fastest_passage`] study, its grid and tolerances
+/// limits, if any): the [`fastest_passage()`] study, its grid and tolerances
 /// at their defaults.
 pub fn passage_time(
     dragon: &DragonSpec,
