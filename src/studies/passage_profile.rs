@@ -40,6 +40,25 @@ pub struct LimitPiece {
 }
 
 impl LimitPiece {
+    /// A known curve `v` (m/s) cut at `knots` (m, increasing) into pieces,
+    /// each sampled evenly at most `step` (m) apart.
+    pub fn pieces(v: impl Fn(Meter) -> MeterPerSecond, knots: &[Meter], step: Meter) -> Vec<Self> {
+        knots
+            .windows(2)
+            .map(|w| {
+                let n = ((w[1] - w[0]) / step).ceil().max(1.0) as usize;
+                Self {
+                    samples: (0..=n)
+                        .map(|k| {
+                            let s = w[0] + (w[1] - w[0]) * k as f64 / n as f64;
+                            (s, v(s))
+                        })
+                        .collect(),
+                }
+            })
+            .collect()
+    }
+
     /// Start (m).
     pub fn s0(&self) -> Meter {
         self.samples[0].0
@@ -88,6 +107,11 @@ pub struct ProfileOptions {
     pub start_speed: Option<MeterPerSecond>,
     /// Speed at the end (m/s), or the curve's (default: `None`).
     pub end_speed: Option<MeterPerSecond>,
+    /// The passes see each interval between two samples cut into this many
+    /// (evaluating the curve there): they find where a ramp leaves the
+    /// curve from the samples, so a narrow dip needs them dense (default:
+    /// `1`).
+    pub pass_refine: usize,
     /// Accuracy of every switching point (m) (default: `1e-12`).
     pub s_tol: Meter,
     /// Accuracy of the quadrature of each interval between two samples (s)
@@ -101,6 +125,7 @@ impl Default for ProfileOptions {
             accel_limit: None,
             start_speed: None,
             end_speed: None,
+            pass_refine: 1,
             s_tol: 1e-12,
             time_tol: 1e-11,
         }
@@ -157,8 +182,9 @@ pub fn time_optimal_profile(
                 evaluations += 1;
                 v(s)
             };
-            let forward = forward_pass(pieces, &mut count, a, opts.start_speed, opts)?;
-            let mirrored: Vec<LimitPiece> = pieces
+            let dense = densify(pieces, opts.pass_refine.max(1), &mut count)?;
+            let forward = forward_pass(&dense, &mut count, a, opts.start_speed, opts)?;
+            let mirrored: Vec<LimitPiece> = dense
                 .iter()
                 .rev()
                 .map(|p| LimitPiece {
@@ -301,6 +327,30 @@ fn forward_pass(
     Ok(segments)
 }
 
+/// `pieces` with every interval between two samples cut into `parts`,
+/// the new samples evaluated by `v` (m/s).
+fn densify(
+    pieces: &[LimitPiece],
+    parts: usize,
+    v: &mut impl FnMut(Meter) -> Result<MeterPerSecond, StudyError>,
+) -> Result<Vec<LimitPiece>, StudyError> {
+    pieces
+        .iter()
+        .map(|p| {
+            let mut samples = Vec::with_capacity(p.samples.len());
+            for w in p.samples.windows(2) {
+                samples.push(w[0]);
+                for j in 1..parts {
+                    let s = w[0].0 + (w[1].0 - w[0].0) * j as f64 / parts as f64;
+                    samples.push((s, v(s)?));
+                }
+            }
+            samples.push(p.samples[p.samples.len() - 1]);
+            Ok(LimitPiece { samples })
+        })
+        .collect()
+}
+
 /// v² (m²/s²) of a segment kind at `s` for the acceleration limit `a`
 /// (`None` on the curve).
 fn ramp_u(kind: SegmentKind, a: f64, s: Meter) -> Option<f64> {
@@ -441,27 +491,10 @@ fn timed_points(
 mod tests {
     use super::*;
 
-    fn pieces_of(v: impl Fn(f64) -> f64, knots: &[f64], step: f64) -> Vec<LimitPiece> {
-        knots
-            .windows(2)
-            .map(|w| {
-                let n = ((w[1] - w[0]) / step).ceil() as usize;
-                LimitPiece {
-                    samples: (0..=n)
-                        .map(|k| {
-                            let s = w[0] + (w[1] - w[0]) * k as f64 / n as f64;
-                            (s, v(s))
-                        })
-                        .collect(),
-                }
-            })
-            .collect()
-    }
-
     #[test]
     fn without_an_acceleration_limit_the_time_is_the_integral_of_the_curve() {
         let v = |s: f64| 1.0 + 0.5 * (s * 0.3).sin().powi(2);
-        let p = pieces_of(v, &[0.0, 10.0], 0.5);
+        let p = LimitPiece::pieces(v, &[0.0, 10.0], 0.5);
         let r = time_optimal_profile(&p, |s| Ok(v(s)), &ProfileOptions::default()).unwrap();
         // ∫ ds / (1 + sin²(0.3 s)/2): closed form via tan substitution is
         // awkward; compare against a fine composite Simpson rule instead.
@@ -488,7 +521,7 @@ mod tests {
     fn a_constant_curve_with_a_standing_start_accelerates_in_closed_form() {
         // v_lim = 2 m/s, a = 0.5 m/s², start from 0.1 m/s: the ramp reaches
         // 2 m/s after (4 − 0.01)/(2·0.5) = 3.99 m.
-        let p = pieces_of(|_| 2.0, &[0.0, 10.0], 0.5);
+        let p = LimitPiece::pieces(|_| 2.0, &[0.0, 10.0], 0.5);
         let opts = ProfileOptions {
             accel_limit: Some(0.5),
             start_speed: Some(0.1),
