@@ -128,6 +128,9 @@ pub fn run_engine_with_progress(
                  of a Trajectory scene instead",
             ))
         }
+        Study::TurnaroundDesign { .. } => {
+            return Err(scene.error("study", "the TurnaroundDesign study runs in the analytic model only"))
+        }
     }
     if scene.outputs.loads && !report.states.is_empty() {
         engine_loads(scene, cancel, &mut report)?;

@@ -18,6 +18,7 @@ mod loads;
 mod passage;
 mod pictures;
 mod report;
+mod turnaround_design;
 
 pub use self::analytic::{run_analytic, run_analytic_cancellable};
 pub use self::checks::{check_chain, check_continuous, check_start_clear, CHORD_TOLERANCE};

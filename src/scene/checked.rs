@@ -10,7 +10,7 @@ use crate::path::Path;
 use crate::path::{CompositePath, SCurve};
 use crate::scene::config::PathConfig;
 use crate::scene::locate_field;
-use crate::studies::{MinPitchOptions, PassageOptions, ShorteningOptions, SpeedLimitOptions};
+use crate::studies::{MinPitchOptions, PassageOptions, ShorteningOptions, SpeedLimitOptions, TurnaroundDesignOptions};
 use crate::units::{MeterPerSecond, Second};
 use std::fmt;
 use std::sync::Arc;
@@ -107,6 +107,11 @@ pub enum Study {
         /// Study settings (on a turnaround, `coil_in_end` is `Some(0.0)`).
         options: PassageOptions,
     },
+    /// Issue 16's turnaround designer.
+    TurnaroundDesign {
+        /// Its settings (the family on the scene's pitch and circle).
+        options: TurnaroundDesignOptions,
+    },
 }
 
 /// A turnaround's composite path shared by the scene and its study (equal
@@ -140,6 +145,7 @@ impl Study {
             Study::Turnaround { .. } => "turnaround",
             Study::MaxHeadSpeed { .. } => "max_head_speed",
             Study::FastestPassage { .. } => "fastest_passage",
+            Study::TurnaroundDesign { .. } => "turnaround_design",
         }
     }
     /// Handles shown in summaries.
@@ -148,7 +154,10 @@ impl Study {
             Study::Trajectory { report_handles, .. }
             | Study::FirstContact { report_handles }
             | Study::Turnaround { report_handles, .. } => report_handles,
-            Study::MinPitch { .. } | Study::MaxHeadSpeed { .. } | Study::FastestPassage { .. } => &[],
+            Study::MinPitch { .. }
+            | Study::MaxHeadSpeed { .. }
+            | Study::FastestPassage { .. }
+            | Study::TurnaroundDesign { .. } => &[],
         }
     }
 }

@@ -8,7 +8,9 @@
 //!   handle at or below a speed limit;
 //! - [`fastest_passage()`] (issue 16): the time-optimal head speed profile
 //!   over a passage on any path under that limit, with
-//!   [`passage_profile`], its forward–backward core for any limit curve.
+//!   [`passage_profile`], its forward–backward core for any limit curve;
+//! - [`turnaround_design()`] (issue 16): the S-curve of least passage time
+//!   under the speed limit, collision-free and followable.
 
 mod clearance;
 pub mod fastest_passage;
@@ -17,6 +19,7 @@ mod passage_limit;
 pub mod passage_profile;
 pub mod speed_limit;
 pub mod turnaround;
+pub mod turnaround_design;
 
 pub use self::clearance::{window_clearance, ClearanceOptions, WindowClearance};
 pub use self::fastest_passage::{
@@ -26,6 +29,10 @@ pub use self::min_pitch::{coil_in_clearance, min_pitch, Clearance, MinPitchOptio
 pub use self::speed_limit::{max_head_speed, SpeedLimitOptions, SpeedLimitResult};
 pub use self::turnaround::{
     q4_trajectory, shortening_study, ShorteningOptions, ShorteningRow, ShorteningStudy, TurnaroundTrajectory,
+};
+pub use self::turnaround_design::{
+    evaluate_design, passage_time, turnaround_design, Binding, DesignPoint, DesignVerdict, PassageTime,
+    TurnaroundDesign, TurnaroundDesignOptions,
 };
 
 use crate::analytic::{Discontinuity, ModelError};
@@ -45,6 +52,15 @@ pub enum StudyError {
     /// figure of its speeds means anything.
     #[error("the dragon cannot follow the path: {0}")]
     Discontinuous(Discontinuity),
+    /// The turnaround designer found no feasible design to start from.
+    #[error("no design of the family is feasible: all {tried} designs of the starting grid and the front collide, leave the circle or cannot be followed")]
+    NoFeasibleDesign {
+        /// Designs tried.
+        tried: usize,
+    },
+    /// The optimiser itself failed (a numerical failure; should not happen).
+    #[error("the optimiser failed: {0}")]
+    Optimiser(&'static str),
     /// A study setting is unusable (not finite, out of order, out of range).
     #[error("{field}: {reason}")]
     BadOption {

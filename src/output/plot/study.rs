@@ -93,6 +93,11 @@ pub enum StudyPlot {
     },
     /// Issue 16's fastest passage.
     FastestPassage(PassagePlot),
+    /// Issue 16's turnaround designer: the rows of `design_front.csv`.
+    TurnaroundDesign {
+        /// Grid, front, contest and optimum designs.
+        rows: Vec<crate::output::DesignRow>,
+    },
 }
 
 fn dragon_file(
@@ -189,6 +194,12 @@ pub fn study_pictures(
                     shortening_plot(shortening, format, (1000, 700))?,
                 ));
             }
+        }
+        StudyPlot::TurnaroundDesign { rows } => {
+            files.push((
+                format!("design_front.{ext}"),
+                super::design_front::design_front_plot(rows, format, (1200, 800))?,
+            ));
         }
         StudyPlot::MaxHeadSpeed { speeds, dragon: d } => {
             files.push((

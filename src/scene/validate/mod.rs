@@ -9,6 +9,7 @@ mod engine;
 mod head;
 mod path;
 mod study;
+mod turnaround_design;
 
 use super::checked::{invalid, turn_field, Scene, SceneError};
 use crate::dragon::DragonSpec;

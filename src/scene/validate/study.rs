@@ -95,6 +95,7 @@ impl Checker<'_> {
                 (*start_speed, *end_speed),
                 *grid_step,
             )?,
+            StudyConfig::TurnaroundDesign { .. } => self.turnaround_design(&c.study, scurve)?,
         })
     }
 
