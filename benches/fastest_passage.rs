@@ -2,7 +2,7 @@
 //! path, the head from −100 m to +100 m, limit 2 m/s), timed by criterion;
 //! the goal is under 0.5 s each on the 2-core machine:
 //! - `q5_fastest_passage`: no acceleration limit;
-//! - `q5_fastest_passage_accel`: head acceleration limited to 0.5 m/s².
+//! - `fastest_passage_accel`: head acceleration limited to 0.5 m/s².
 //!
 //! Run with `cargo bench --bench fastest_passage`.
 
@@ -18,7 +18,7 @@ static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 fn passage(c: &mut Criterion) {
     let mut group = c.benchmark_group("fastest_passage");
     group.sample_size(10);
-    for name in ["q5_fastest_passage", "q5_fastest_passage_accel"] {
+    for name in ["q5_fastest_passage", "fastest_passage_accel"] {
         let file = format!("{}/scenes/{name}.ron", env!("CARGO_MANIFEST_DIR"));
         let scene = load_scene(std::path::Path::new(&file)).expect("the shipped scene loads");
         let Study::FastestPassage { options } = scene.study.clone() else {

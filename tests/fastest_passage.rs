@@ -419,7 +419,7 @@ fn the_engine_refuses_the_study_by_name() {
 
 #[test]
 fn the_shipped_run_scene_driven_by_the_profile_keeps_every_handle_under_the_limit() {
-    let p = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/q5_fastest_passage_run.ron");
+    let p = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/fastest_passage_run.ron");
     let scene = benchdragon::scene::load_scene(std::path::Path::new(p)).unwrap();
     let report = benchdragon::run::run_analytic(&scene).unwrap();
     let worst = report
