@@ -310,3 +310,49 @@ fn report_times_are_sorted_and_each_given_once_and_none_is_dropped() {
     let walked = arc(32.0 * std::f64::consts::PI) - arc(theta);
     assert!((walked - 3.5).abs() < 1e-9, "the head at 3.5 s has walked {walked} m");
 }
+
+/// The turnaround studies' work grows with the square of the dragon's
+/// handles (every candidate or design is checked for collisions over its
+/// passage): a big dragon with the shipped settings is refused at once, at
+/// the field that sets the amount of work, before any of it is done.
+#[test]
+fn turnaround_studies_on_a_huge_dragon_are_refused_before_the_work() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let scenes = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/");
+    let huge = |stem: &str| {
+        let text = std::fs::read_to_string(format!("{scenes}{stem}.ron")).unwrap();
+        assert!(text.contains("dragon: Standard()"), "{stem}");
+        let text = text.replace("dragon: Standard()", "dragon: Standard(body_count: 4463)");
+        write_scene(dir.path(), &format!("{stem}.ron"), &text)
+    };
+    let cases = [
+        ("q4_turnaround", "field `study.ratios`", "candidates × handles²"),
+        (
+            "turnaround_design",
+            "field `study.max_iterations`",
+            "evaluations × handles²",
+        ),
+    ];
+    for (stem, field, unit) in cases {
+        let scene = huge(stem);
+        let started = std::time::Instant::now();
+        fails(&["run", s(&scene), "--out", s(&out), "-q"], &[field, unit], &[]);
+        assert!(
+            started.elapsed() < Duration::from_secs(10),
+            "{stem}: refused only after the work"
+        );
+    }
+    // 200 m at a 5 mm grid with 4465 handles: 1.8e8 grid samples × handles.
+    let text = std::fs::read_to_string(format!("{scenes}q5_fastest_passage.ron")).unwrap();
+    let text = text
+        .replace("dragon: Standard()", "dragon: Standard(body_count: 4463)")
+        .replacen("study: FastestPassage(", "study: FastestPassage(grid_step: 0.005, ", 1);
+    let scene = write_scene(dir.path(), "passage.ron", &text);
+    fails(
+        &["run", s(&scene), "--out", s(&out), "-q"],
+        &["field `study.grid_step`", "grid samples × handles"],
+        &[],
+    );
+    assert!(!out.exists(), "a refused scene wrote a folder");
+}

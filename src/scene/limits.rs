@@ -47,6 +47,22 @@ pub const MAX_ENGINE_STEPS: f64 = 1e7;
 /// 120 Hz takes 36,000).
 pub const MAX_ENGINE_BOARD_STEPS: f64 = 2e8;
 
+/// Largest shortening study (question 4's `ratios` × `entry_radii`
+/// candidates × handles²): each candidate's collision check over the passage
+/// costs about 1.5 µs × handles² of CPU (question 4's 25 candidates × 224²
+/// = 1.25e6 take 1.9 s), so this bounds the study to about 15 s.
+pub const MAX_SHORTENING_WORK: f64 = 1e7;
+
+/// Largest turnaround design (its most evaluations, see
+/// `validate/turnaround_design.rs`, × handles²): one design's passage time
+/// and clearance scan cost about 3.8 µs × handles² (the default's 140 take
+/// 27 s on the standard dragon), so this bounds the designer to about 6 min.
+pub const MAX_DESIGN_WORK: f64 = 1e8;
+
+/// Largest fastest passage (grid samples × handles): about 1.6 µs each
+/// (question 5's passage, 800 × 224, takes 0.28 s), so about 30 s.
+pub const MAX_PASSAGE_WORK: f64 = 2e7;
+
 /// Largest scene file (bytes). A 100,000-board `Boards` list is about
 /// 6 MB; anything larger is not a scene (`run /dev/zero` stops here).
 pub const MAX_SCENE_BYTES: u64 = 16 * 1024 * 1024;

@@ -7,6 +7,7 @@ use crate::dragon::DragonSpec;
 use crate::path::{CompositePath, SCurve};
 use crate::scene::checked::{SceneError, Study, TurnaroundPath};
 use crate::scene::config::{HeadStart, PathConfig, SceneConfig, StudyConfig};
+use crate::scene::limits::{MAX_PASSAGE_WORK, MAX_SHORTENING_WORK};
 use crate::studies::{MinPitchOptions, PassageOptions, ShorteningOptions, SpeedLimitOptions};
 
 /// Most grid samples of a `FastestPassage` study: each solves the chain, so
@@ -88,6 +89,7 @@ impl Checker<'_> {
                 end_speed,
                 grid_step,
             } => self.fastest_passage(
+                dragon,
                 turnaround.is_some(),
                 (*from, *to),
                 *speed_limit,
@@ -95,7 +97,7 @@ impl Checker<'_> {
                 (*start_speed, *end_speed),
                 *grid_step,
             )?,
-            StudyConfig::TurnaroundDesign { .. } => self.turnaround_design(&c.study, scurve)?,
+            StudyConfig::TurnaroundDesign { .. } => self.turnaround_design(&c.study, scurve, dragon)?,
         })
     }
 
@@ -104,6 +106,7 @@ impl Checker<'_> {
     /// error names `study.from` or `study.to`).
     fn fastest_passage(
         &self,
+        dragon: &DragonSpec,
         on_turnaround: bool,
         (from, to): (f64, f64),
         speed_limit: f64,
@@ -141,6 +144,13 @@ impl Checker<'_> {
                 format!("more than {FASTEST_PASSAGE_MAX_SAMPLES} grid samples over the passage; take a larger step"),
             ));
         }
+        self.work(
+            "study.grid_step",
+            &format!("{:.0} grid samples", ((to - from) / step).ceil()),
+            ((to - from) / step).ceil() * dragon.handle_count() as f64,
+            MAX_PASSAGE_WORK,
+            "grid samples × handles",
+        )?;
         Ok(Study::FastestPassage {
             options: PassageOptions {
                 from,
@@ -155,6 +165,21 @@ impl Checker<'_> {
                 ..PassageOptions::default()
             },
         })
+    }
+
+    /// Refuses a study whose `work` (in `unit`s) passes `limit`, before
+    /// any of it is done: `what` with this dragon is too much.
+    pub(super) fn work(&self, field: &str, what: &str, work: f64, limit: f64, unit: &str) -> Result<(), SceneError> {
+        if work > limit {
+            return Err(self.err(
+                field,
+                format!(
+                    "{what} with this dragon are {work:.3e} {unit}, above the limit {limit:.0e}; \
+                     ask for less work or use a smaller dragon"
+                ),
+            ));
+        }
+        Ok(())
     }
 
     /// The report handles, or the contest's (head, bodies 1, 51, 101, 151,
@@ -238,6 +263,14 @@ impl Checker<'_> {
         for &r in entry_radii {
             self.size("study.entry_radii", r, false, "an entry radius")?;
         }
+        let candidates = ratios.len() * entry_radii.len().max(1);
+        self.work(
+            "study.ratios",
+            &format!("{candidates} shortening candidates"),
+            candidates as f64 * (dragon.handle_count() as f64).powi(2),
+            MAX_SHORTENING_WORK,
+            "candidates × handles²",
+        )?;
         let shortening = (!ratios.is_empty()).then(|| ShorteningOptions {
             pitch: sc.spec.pitch,
             circle_radius: sc.spec.circle_radius,

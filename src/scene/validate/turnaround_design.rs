@@ -3,9 +3,11 @@
 //! on, and work bounded before it starts (grid, front, iterations, passage).
 
 use super::Checker;
+use crate::dragon::DragonSpec;
 use crate::path::SCurve;
 use crate::scene::checked::{SceneError, Study};
 use crate::scene::config::StudyConfig;
+use crate::scene::limits::MAX_DESIGN_WORK;
 use crate::studies::TurnaroundDesignOptions;
 
 /// Largest number of starting-grid points along either axis.
@@ -20,7 +22,12 @@ const MAX_PASSAGE_ARM: f64 = 1000.0;
 
 impl Checker<'_> {
     /// The designer's options on the scene's S-curve `sc` (its pitch and circle).
-    pub(super) fn turnaround_design(&self, study: &StudyConfig, sc: Option<&SCurve>) -> Result<Study, SceneError> {
+    pub(super) fn turnaround_design(
+        &self,
+        study: &StudyConfig,
+        sc: Option<&SCurve>,
+        dragon: &DragonSpec,
+    ) -> Result<Study, SceneError> {
         let StudyConfig::TurnaroundDesign {
             entry_radius,
             ratio,
@@ -115,6 +122,18 @@ impl Checker<'_> {
             *time_tolerance,
             *time_tolerance > 0.0,
             "must be > 0 s",
+        )?;
+        // The most designs the search can evaluate: the starting grid, two per
+        // Nelder–Mead iteration, a line search of about 30 per front sample,
+        // and about 40 for the polish and the probes.
+        let evaluations =
+            (start_grid.0 * start_grid.1) as f64 + 2.0 * *max_iterations as f64 + 30.0 * *front_samples as f64 + 40.0;
+        self.work(
+            "study.max_iterations",
+            &format!("up to {evaluations:.0} design evaluations"),
+            evaluations * (dragon.handle_count() as f64).powi(2),
+            MAX_DESIGN_WORK,
+            "evaluations × handles²",
         )?;
         Ok(Study::TurnaroundDesign {
             options: TurnaroundDesignOptions {
