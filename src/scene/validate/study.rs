@@ -89,8 +89,7 @@ impl Checker<'_> {
                 end_speed,
                 grid_step,
             } => self.fastest_passage(
-                dragon,
-                turnaround.is_some(),
+                (dragon, turnaround.is_some()),
                 (*from, *to),
                 *speed_limit,
                 (*head_speed_limit, *head_accel_limit),
@@ -106,8 +105,7 @@ impl Checker<'_> {
     /// error names `study.from` or `study.to`).
     fn fastest_passage(
         &self,
-        dragon: &DragonSpec,
-        on_turnaround: bool,
+        (dragon, on_turnaround): (&DragonSpec, bool),
         (from, to): (f64, f64),
         speed_limit: f64,
         (head_speed_limit, head_accel_limit): (Option<f64>, Option<f64>),
