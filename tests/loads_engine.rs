@@ -214,3 +214,65 @@ fn on_the_turnaround_the_engines_window_means_follow_the_analytic_ones_up_the_ne
     // (h = 0.93 s) 2.5e-2, 1.5e-3 and 3.7e-4.
     assert!(worst < 0.1, "relative difference {worst}");
 }
+
+/// `compare` sets the engine's window means against the analytic forces
+/// averaged over the same window on the engine's own steps
+/// (`analytic::load_window_series`): its means agree with a direct sum
+/// written here, step by step, for samples inside and at the ends of a
+/// 6 s run through the near-divergence.
+#[test]
+fn the_window_means_compare_uses_agree_with_a_direct_sum_over_the_engines_steps() {
+    use benchdragon::analytic::load_window_series;
+    use benchdragon::run::head_motion;
+    use benchdragon::scene::load_scene;
+    use nalgebra::{Rotation2, Vector2};
+    let scene = load_scene(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/loads_q4.ron"
+    )))
+    .unwrap();
+    let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head_motion(&scene));
+    let hz = scene.engine.step_hz;
+    let h = benchdragon::engine::ringing_period(scene.dragon.board_count(), hz);
+    let times: Vec<f64> = (0..=60).map(|k| 8.0 + 0.1 * k as f64).collect();
+    let series = load_window_series(&model, &times, h, hz).unwrap();
+    assert_eq!(series.len(), times.len());
+    // The engine's steps: 48 equal ones between samples 0.1 s apart, the
+    // run's first left out.
+    let mids: Vec<f64> = (1..60 * 48).map(|k| 8.0 + (k as f64 + 0.5) / hz).collect();
+    let angle = |st: &benchdragon::chain::ChainState, i: usize| {
+        let k = i.saturating_sub(1);
+        let d = st.position[k] - st.position[k + 1];
+        d.y.atan2(d.x)
+    };
+    let mut worst = 0.0_f64;
+    for j in [0, 10, 30, 49, 60] {
+        let t = times[j];
+        let mut acc = vec![Vector2::zeros(); scene.dragon.handle_count()];
+        let mut weight = 0.0;
+        for &tau in mids.iter().filter(|&&tau| (tau - t).abs() < h) {
+            let st = model.state(tau).unwrap();
+            let l = loads_at(&model, &st).pop().unwrap();
+            let w = 1.0 - (tau - t).abs() / h;
+            for (i, (a, f)) in acc.iter_mut().zip(&l.force).enumerate() {
+                *a += Rotation2::new(-angle(&st, i)) * f * w;
+            }
+            weight += w;
+        }
+        let st = model.state(t).unwrap();
+        let direct: Vec<Vector2<f64>> = acc
+            .iter()
+            .enumerate()
+            .map(|(i, a)| Rotation2::new(angle(&st, i)) * (a / weight))
+            .collect();
+        let scale = direct.iter().map(|f| f.norm()).fold(0.0, f64::max);
+        let diff = direct
+            .iter()
+            .zip(&series[j].force)
+            .map(|(a, b)| (a - b).norm())
+            .fold(0.0, f64::max);
+        eprintln!("t = {t:.1} s: largest difference {diff:.3e} N of {scale:.1} N");
+        worst = worst.max(diff / scale);
+    }
+    assert!(worst < 1e-9, "relative difference {worst}");
+}

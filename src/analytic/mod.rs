@@ -7,6 +7,7 @@ mod certify;
 mod collision;
 mod continuity;
 mod frame;
+mod load_window;
 mod loads;
 mod model;
 mod separation;
@@ -14,6 +15,7 @@ mod shift;
 
 pub use self::collision::{first_contact, Contact, ContactOptions};
 pub use self::continuity::{check_continuity, ContinuityOptions, Discontinuity};
+pub use self::load_window::load_window_series;
 pub use self::loads::{carrier_loads, load_series, loads_at, newton_euler};
 pub use self::separation::{first_overlap, min_separation, min_separation_of, PairGap};
 // Head motion is shared with the engine model; re-exported here for convenience.

@@ -160,7 +160,7 @@ impl EngineModel<'_> {
     /// step, 4·N steps for N boards (measured, see the module doc): the
     /// half-width of the window [`Self::run_with_loads`] should be given.
     pub fn ringing_period(&self) -> Second {
-        RINGING_STEPS_PER_BOARD * (self.cw.handle_count() - 1) as f64 / self.settings().step_hz
+        ringing_period(self.cw.handle_count() - 1, self.settings().step_hz)
     }
 
     /// Like [`Self::run`], with the carriers' forces at every sample.
@@ -239,6 +239,13 @@ impl EngineModel<'_> {
 /// Half-width of the force window in steps per board: the period of the
 /// chain's slowest solver mode (module doc).
 const RINGING_STEPS_PER_BOARD: f64 = 4.0;
+
+/// The period (s) of the slowest solver mode of a chain of `boards` boards
+/// stepped at `step_hz` (Hz): 4·N steps, the half-width of the engine's
+/// force window ([`EngineModel::ringing_period`] of a built model).
+pub fn ringing_period(boards: usize, step_hz: f64) -> Second {
+    RINGING_STEPS_PER_BOARD * boards as f64 / step_hz
+}
 
 /// The steps' forces a triangular window needs, and the samples waiting
 /// for their window to pass.

@@ -23,6 +23,7 @@ mod world;
 pub use self::adaptive::SweepStats;
 pub use self::contacts::EngineContact;
 pub use self::error::EngineError;
+pub use self::loads::ringing_period;
 pub use self::min_pitch_check::{check_pitch, check_pitch_cancellable, PitchCheck};
 pub use self::model::EngineModel;
 pub use self::settings::EngineSettings;

@@ -1,9 +1,12 @@
 //! A scene run by both models on the same samples, and what `compare`
 //! reports of it.
 
-use super::{run_analytic, run_engine_with_progress, EngineFigures};
+use super::{head_motion, run_analytic, run_engine_with_progress, EngineFigures};
+use crate::analytic::{load_window_series, AnalyticModel};
 use crate::cancel::CancelToken;
+use crate::chain::CarrierLoads;
 use crate::compare::{common_states, compare_loads, compare_states, locate, Comparison};
+use crate::engine::ringing_period;
 use crate::output::{CompareSummary, CompareSweeps, Report, StudyFigures};
 use crate::scene::{Scene, SceneError};
 
@@ -78,7 +81,7 @@ pub fn compare_runs(scene: &Scene, analytic: Report, engine: Report, figures: En
         analytic_colliding_boards: analytic.contact.as_ref().map(|c| c.boards),
         engine_colliding_boards: engine.contact.as_ref().map(|c| c.boards),
         loads: (!analytic.loads.is_empty() && !engine.loads.is_empty())
-            .then(|| compare_loads(&analytic.loads, &engine.loads)),
+            .then(|| compare_loads(&windowed_analytic_loads(scene, &analytic, &engine), &engine.loads)),
     };
     SceneComparison {
         analytic,
@@ -87,4 +90,17 @@ pub fn compare_runs(scene: &Scene, analytic: Report, engine: Report, figures: En
         comparison: c,
         summary,
     }
+}
+
+/// The analytic forces at the engine's sample times, averaged over the
+/// engine's window on the engine's own steps
+/// (`src/analytic/load_window.rs`): the engine reports each force as a
+/// window mean, so an instant's analytic force would set a mean against a
+/// spike at every curvature jump. Falls back to the analytic forces at the
+/// instant if the model cannot be evaluated across a window.
+fn windowed_analytic_loads(scene: &Scene, analytic: &Report, engine: &Report) -> Vec<CarrierLoads> {
+    let times: Vec<f64> = engine.states.iter().map(|s| s.t).collect();
+    let half_width = ringing_period(scene.dragon.board_count(), scene.engine.step_hz);
+    let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head_motion(scene));
+    load_window_series(&model, &times, half_width, scene.engine.step_hz).unwrap_or_else(|_| analytic.loads.clone())
 }
