@@ -57,10 +57,12 @@ fn accumulate(
 ) -> Result<(Vec<Vector2<f64>>, Vec<f64>), ModelError> {
     let mut acc = vec![Vector2::zeros(); sample_times.len() * handles];
     let mut weights = vec![0.0; sample_times.len()];
+    // The chain at the previous step warm-starts the next; the two buffers
+    // swap rather than copy.
     let mut st = ChainState::default();
-    let mut warm: Option<ChainState> = None;
-    for &tau in mids {
-        model.state_into(tau, warm.as_ref(), &mut st)?;
+    let mut prev = ChainState::default();
+    for (k, &tau) in mids.iter().enumerate() {
+        model.state_into(tau, (k > 0).then_some(&prev), &mut st)?;
         let loads = loads_at(model, &st);
         if let Some(l) = loads.last() {
             let angles = carrying_angles(&st);
@@ -82,7 +84,7 @@ fn accumulate(
                 weights[j] += w;
             }
         }
-        warm = Some(st.clone());
+        std::mem::swap(&mut st, &mut prev);
     }
     Ok((acc, weights))
 }

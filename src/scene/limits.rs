@@ -56,11 +56,14 @@ pub const MAX_SHORTENING_WORK: f64 = 1e7;
 /// Largest turnaround design (its most evaluations, see
 /// `validate/turnaround_design.rs`, × handles²): one design's passage time
 /// and clearance scan cost about 3.8 µs × handles² (the default's 140 take
-/// 27 s on the standard dragon), so this bounds the designer to about 6 min.
+/// 27 s on the standard dragon; the square is the shortening's scaling,
+/// not measured on the designer itself), so this bounds the designer to
+/// about 6 min.
 pub const MAX_DESIGN_WORK: f64 = 1e8;
 
 /// Largest fastest passage (grid samples × handles): about 1.6 µs each
-/// (question 5's passage, 800 × 224, takes 0.28 s), so about 30 s.
+/// (question 5's passage, 800 × 224, takes 0.28 s; linear in both assumed,
+/// not measured on bigger dragons), so about 30 s.
 pub const MAX_PASSAGE_WORK: f64 = 2e7;
 
 /// Largest scene file (bytes). A 100,000-board `Boards` list is about
