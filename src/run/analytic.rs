@@ -15,8 +15,8 @@ use crate::output::{
 use crate::path::CompositePath;
 use crate::scene::{Scene, SceneError, Study};
 use crate::studies::{
-    max_head_speed, min_pitch, shortening_study, Clearance, MinPitchOptions, ShorteningOptions, SpeedLimitOptions,
-    SpeedLimitResult,
+    max_head_speed_cancellable, min_pitch_cancellable, shortening_study_cancellable, Clearance, MinPitchOptions,
+    ShorteningOptions, SpeedLimitOptions, SpeedLimitResult,
 };
 use crate::units::Second;
 
@@ -30,7 +30,8 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
 /// solve of the run's own model (every instant of a table, of the start
 /// check, of the contact search and of the continuity check) and between
 /// the study and the checks. The studies that build their own models
-/// (minimum pitch, shortening, speed limit) are not stopped midway.
+/// (minimum pitch, shortening, speed limit) pass the token to those models
+/// and stop at their next chain solve too.
 pub fn run_analytic_cancellable(scene: &Scene, cancel: &CancelToken) -> Result<Report, SceneError> {
     let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head_motion(scene));
     let model = model.with_cancel(cancel.clone());
@@ -47,10 +48,10 @@ pub fn run_analytic_cancellable(scene: &Scene, cancel: &CancelToken) -> Result<R
             ..
         } => {
             trajectory(scene, &model, report_times, &mut report)?;
-            turnaround(scene, shortening.as_ref(), &mut report)?;
+            turnaround(scene, shortening.as_ref(), cancel, &mut report)?;
         }
-        Study::MinPitch { options } => min_pitch_study(scene, options, &mut report)?,
-        Study::MaxHeadSpeed { options, path } => speed_limit(scene, &path.0, options, &mut report)?,
+        Study::MinPitch { options } => min_pitch_study(scene, options, cancel, &mut report)?,
+        Study::MaxHeadSpeed { options, path } => speed_limit(scene, &path.0, options, cancel, &mut report)?,
         Study::FirstContact { .. } => contact(scene, &model, &mut report)?,
         Study::FastestPassage { options } => super::passage::fastest_passage_run(scene, options, &mut report)?,
         Study::TurnaroundDesign { options } => {
@@ -98,7 +99,12 @@ fn trajectory(
 }
 
 /// Question 4: the S-curve's figures and, when asked, the shortening study.
-fn turnaround(scene: &Scene, shortening: Option<&ShorteningOptions>, report: &mut Report) -> Result<(), SceneError> {
+fn turnaround(
+    scene: &Scene,
+    shortening: Option<&ShorteningOptions>,
+    cancel: &CancelToken,
+    report: &mut Report,
+) -> Result<(), SceneError> {
     let mut figures = TurnaroundFigures {
         scurve: scurve_figures(scene),
         shortening: None,
@@ -107,7 +113,7 @@ fn turnaround(scene: &Scene, shortening: Option<&ShorteningOptions>, report: &mu
     };
     let mut study_done = None;
     if let Some(opts) = shortening {
-        let study = shortening_study(&scene.dragon, opts).map_err(|e| study_error(scene, e))?;
+        let study = shortening_study_cancellable(&scene.dragon, opts, cancel).map_err(|e| study_error(scene, e))?;
         figures.shortening = Some(
             study
                 .rows
@@ -148,8 +154,13 @@ fn clearance_figures(c: &Clearance) -> ClearanceFigures {
 }
 
 /// Question 3: the minimum pitch, its scan (`scan.csv`) and pictures.
-fn min_pitch_study(scene: &Scene, options: &MinPitchOptions, report: &mut Report) -> Result<(), SceneError> {
-    let r = min_pitch(&scene.dragon, options).map_err(|e| study_error(scene, e))?;
+fn min_pitch_study(
+    scene: &Scene,
+    options: &MinPitchOptions,
+    cancel: &CancelToken,
+    report: &mut Report,
+) -> Result<(), SceneError> {
+    let r = min_pitch_cancellable(&scene.dragon, options, cancel).map_err(|e| study_error(scene, e))?;
     let scan: Vec<ScanRow> = r
         .scan
         .iter()
@@ -177,9 +188,10 @@ pub(super) fn speed_limit_result(
     scene: &Scene,
     path: &CompositePath,
     options: &SpeedLimitOptions,
+    cancel: &CancelToken,
 ) -> Result<SpeedLimitResult, SceneError> {
     let length = scene.scurve.as_ref().map_or(0.0, |sc| sc.length());
-    max_head_speed(path, length, &scene.dragon, options).map_err(|e| study_error(scene, e))
+    max_head_speed_cancellable(path, length, &scene.dragon, options, cancel).map_err(|e| study_error(scene, e))
 }
 
 /// Question 5: the largest constant head speed and its picture.
@@ -187,9 +199,10 @@ fn speed_limit(
     scene: &Scene,
     path: &CompositePath,
     options: &SpeedLimitOptions,
+    cancel: &CancelToken,
     report: &mut Report,
 ) -> Result<(), SceneError> {
-    let r = speed_limit_result(scene, path, options)?;
+    let r = speed_limit_result(scene, path, options, cancel)?;
     report.figures = StudyFigures::MaxHeadSpeed(MaxHeadSpeedFigures {
         scurve: scurve_figures(scene),
         max_head_speed: r.max_head_speed,

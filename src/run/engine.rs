@@ -19,7 +19,7 @@ use crate::output::{
 };
 use crate::path::CompositePath;
 use crate::scene::{engine_steps, Scene, SceneError, Study};
-use crate::studies::{min_pitch, MinPitchOptions, SpeedLimitOptions};
+use crate::studies::{min_pitch_cancellable, MinPitchOptions, SpeedLimitOptions};
 use crate::units::Second;
 
 /// Margin (m of pitch) around the analytic minimum pitch at which the engine
@@ -143,7 +143,7 @@ pub fn run_engine_with_progress(
 /// p_min + margin, a contact before the circle at p_min − margin.
 fn min_pitch_check(run: &EngineRun<'_>, options: &MinPitchOptions) -> Result<StudyFigures, SceneError> {
     let scene = run.scene;
-    let r = min_pitch(&scene.dragon, options).map_err(|e| study_error(scene, e))?;
+    let r = min_pitch_cancellable(&scene.dragon, options, run.cancel).map_err(|e| study_error(scene, e))?;
     let check = |pitch| {
         check_pitch_cancellable(
             &scene.dragon,
@@ -182,7 +182,7 @@ fn speed_limit(
     options: &SpeedLimitOptions,
 ) -> Result<StudyFigures, SceneError> {
     let scene = run.scene;
-    let r = speed_limit_result(scene, path, options)?;
+    let r = speed_limit_result(scene, path, options, run.cancel)?;
     // The passage's cost, bounded as every engine run's is.
     engine_steps(
         scene.engine.step_hz,

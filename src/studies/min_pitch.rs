@@ -25,6 +25,7 @@
 use super::clearance::{window_clearance, ClearanceOptions};
 use super::StudyError;
 use crate::analytic::{AnalyticModel, HeadMotion, HeadSpec, ModelError};
+use crate::cancel::CancelToken;
 use crate::chain::ChainState;
 use crate::dragon::DragonSpec;
 use crate::numeric::{brent, Tolerance};
@@ -121,6 +122,18 @@ pub struct MinPitchResult {
 
 /// The clearance g(p) of pitch `pitch` (m); see the module docs.
 pub fn coil_in_clearance(dragon: &DragonSpec, pitch: Meter, opts: &MinPitchOptions) -> Result<Clearance, ModelError> {
+    coil_in_clearance_cancellable(dragon, pitch, opts, &CancelToken::default())
+}
+
+/// Like [`coil_in_clearance`], but failing with [`ModelError::Cancelled`]
+/// at the next chain solve once `cancel` is cancelled (every clearance
+/// sample and every step of the time refinement).
+pub fn coil_in_clearance_cancellable(
+    dragon: &DragonSpec,
+    pitch: Meter,
+    opts: &MinPitchOptions,
+    cancel: &CancelToken,
+) -> Result<Clearance, ModelError> {
     let two_pi = 2.0 * std::f64::consts::PI;
     let sp = Spiral::coil_in(pitch);
     let theta_end = (opts.circle_radius / sp.b()).min(opts.start_theta);
@@ -130,7 +143,7 @@ pub fn coil_in_clearance(dragon: &DragonSpec, pitch: Meter, opts: &MinPitchOptio
     let theta_w = (theta_end + opts.window_turns * two_pi).min(opts.start_theta);
     let t_w = sp.s_of_q(sp.q_of_theta(theta_w)) - s0;
     let head = HeadMotion::new(&sp, HeadSpec::closed_form(q0, 1.0));
-    let model = AnalyticModel::new(&sp, dragon, head);
+    let model = AnalyticModel::new(&sp, dragon, head).with_cancel(cancel.clone());
     // Boards whose front handle can come within `outer_turns` of the head:
     // a handle's arc distance behind the head is at least the sum of the
     // spacings ahead of it.
@@ -169,12 +182,24 @@ pub fn coil_in_clearance(dragon: &DragonSpec, pitch: Meter, opts: &MinPitchOptio
 
 /// The smallest collision-free pitch; see the module docs.
 pub fn min_pitch(dragon: &DragonSpec, opts: &MinPitchOptions) -> Result<MinPitchResult, StudyError> {
+    min_pitch_cancellable(dragon, opts, &CancelToken::default())
+}
+
+/// Like [`min_pitch`], but stopping with [`ModelError::Cancelled`] (as
+/// [`StudyError::Model`]) at the next chain solve of any pitch once
+/// `cancel` is cancelled: inside every clearance scan, not only between
+/// the pitches.
+pub fn min_pitch_cancellable(
+    dragon: &DragonSpec,
+    opts: &MinPitchOptions,
+    cancel: &CancelToken,
+) -> Result<MinPitchResult, StudyError> {
     let (lo, hi) = opts.scan;
     let n = ((hi - lo) / opts.scan_step).round() as usize;
     let pitches: Vec<Meter> = (0..=n).map(|k| lo + (hi - lo) * k as f64 / n.max(1) as f64).collect();
     let scan: Vec<Clearance> = pitches
         .par_iter()
-        .map(|&p| coil_in_clearance(dragon, p, opts))
+        .map(|&p| coil_in_clearance_cancellable(dragon, p, opts, cancel))
         .collect::<Result<_, _>>()?;
     let first_feasible = scan.iter().position(Clearance::feasible);
     let monotone = match first_feasible {
@@ -196,7 +221,7 @@ pub fn min_pitch(dragon: &DragonSpec, opts: &MinPitchOptions) -> Result<MinPitch
     let root = brent(
         |p| {
             evaluations += 1;
-            match coil_in_clearance(dragon, p, opts) {
+            match coil_in_clearance_cancellable(dragon, p, opts, cancel) {
                 Ok(c) => c.min_gap,
                 Err(e) => {
                     failure = Some(e);
@@ -216,7 +241,7 @@ pub fn min_pitch(dragon: &DragonSpec, opts: &MinPitchOptions) -> Result<MinPitch
         lo: scan[j - 1].pitch,
         hi: scan[j].pitch,
     })?;
-    let critical = coil_in_clearance(dragon, min_pitch, opts)?;
+    let critical = coil_in_clearance_cancellable(dragon, min_pitch, opts, cancel)?;
     Ok(MinPitchResult {
         min_pitch,
         monotone,

@@ -25,10 +25,14 @@ pub use self::clearance::{window_clearance, ClearanceOptions, WindowClearance};
 pub use self::fastest_passage::{
     fastest_passage, Bound, PassageCuts, PassageOptions, PassageResult, PassageSegment, ProfilePoint,
 };
-pub use self::min_pitch::{coil_in_clearance, min_pitch, Clearance, MinPitchOptions, MinPitchResult};
-pub use self::speed_limit::{max_head_speed, SpeedLimitOptions, SpeedLimitResult};
+pub use self::min_pitch::{
+    coil_in_clearance, coil_in_clearance_cancellable, min_pitch, min_pitch_cancellable, Clearance, MinPitchOptions,
+    MinPitchResult,
+};
+pub use self::speed_limit::{max_head_speed, max_head_speed_cancellable, SpeedLimitOptions, SpeedLimitResult};
 pub use self::turnaround::{
-    q4_trajectory, shortening_study, ShorteningOptions, ShorteningRow, ShorteningStudy, TurnaroundTrajectory,
+    q4_trajectory, shortening_study, shortening_study_cancellable, ShorteningOptions, ShorteningRow, ShorteningStudy,
+    TurnaroundTrajectory,
 };
 pub use self::turnaround_design::{
     evaluate_design, passage_time, turnaround_design, Binding, DesignPoint, DesignVerdict, PassageTime,

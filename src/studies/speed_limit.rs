@@ -25,6 +25,7 @@
 use super::turnaround::turnaround_model;
 use super::StudyError;
 use crate::analytic::{check_continuity, AnalyticModel, ContinuityOptions, ModelError};
+use crate::cancel::CancelToken;
 use crate::chain::ChainState;
 use crate::dragon::DragonSpec;
 use crate::numeric::{try_brent_max, Tolerance};
@@ -125,7 +126,21 @@ pub fn max_head_speed(
     dragon: &DragonSpec,
     opts: &SpeedLimitOptions,
 ) -> Result<SpeedLimitResult, StudyError> {
-    let model = turnaround_model(path, dragon, 1.0);
+    max_head_speed_cancellable(path, scurve_length, dragon, opts, &CancelToken::default())
+}
+
+/// Like [`max_head_speed`], but stopping with [`ModelError::Cancelled`]
+/// (as [`StudyError::Model`]) at the next chain solve once `cancel` is
+/// cancelled: inside the continuity table, the ratio grid and every
+/// refinement.
+pub fn max_head_speed_cancellable(
+    path: &CompositePath,
+    scurve_length: Meter,
+    dragon: &DragonSpec,
+    opts: &SpeedLimitOptions,
+    cancel: &CancelToken,
+) -> Result<SpeedLimitResult, StudyError> {
+    let model = turnaround_model(path, dragon, 1.0).with_cancel(cancel.clone());
     let (_, t_end) = super::turnaround::passage_window(&model, scurve_length, 0.0, opts.tail_clearance)?;
     check_passage(&model, opts.t_start, t_end)?;
     let n = ((t_end - opts.t_start) / opts.sample_dt).ceil() as usize;

@@ -16,6 +16,7 @@
 use super::clearance::{window_clearance, ClearanceOptions};
 use super::StudyError;
 use crate::analytic::{AnalyticModel, HeadMotion, HeadSpec, ModelError};
+use crate::cancel::CancelToken;
 use crate::chain::ChainError;
 use crate::chain::ChainState;
 use crate::dragon::DragonSpec;
@@ -213,6 +214,17 @@ pub fn passage_window(
 /// Tabulates S-curve length over `opts.ratios` × `opts.entry_radii`, with a
 /// collision check of each candidate, and draws the conclusion.
 pub fn shortening_study(dragon: &DragonSpec, opts: &ShorteningOptions) -> Result<ShorteningStudy, StudyError> {
+    shortening_study_cancellable(dragon, opts, &CancelToken::default())
+}
+
+/// Like [`shortening_study`], but stopping with [`ModelError::Cancelled`]
+/// (as [`StudyError::Model`]) once `cancel` is cancelled: before each
+/// candidate's design and at every chain solve of its collision check.
+pub fn shortening_study_cancellable(
+    dragon: &DragonSpec,
+    opts: &ShorteningOptions,
+    cancel: &CancelToken,
+) -> Result<ShorteningStudy, StudyError> {
     let cases: Vec<(Meter, f64)> = opts
         .entry_radii
         .iter()
@@ -221,6 +233,9 @@ pub fn shortening_study(dragon: &DragonSpec, opts: &ShorteningOptions) -> Result
     let rows: Vec<ShorteningRow> = cases
         .par_iter()
         .map(|&(entry_radius, ratio)| -> Result<ShorteningRow, StudyError> {
+            if cancel.is_cancelled() {
+                return Err(ModelError::Cancelled { t: 0.0 }.into());
+            }
             let spec = TurnaroundSpec {
                 pitch: opts.pitch,
                 circle_radius: opts.circle_radius,
@@ -243,7 +258,7 @@ pub fn shortening_study(dragon: &DragonSpec, opts: &ShorteningOptions) -> Result
             };
             if opts.check_collisions {
                 let path = sc.path()?;
-                let model = turnaround_model(&path, dragon, 1.0);
+                let model = turnaround_model(&path, dragon, 1.0).with_cancel(cancel.clone());
                 let (t_start, t_end) = passage_window(&model, sc.length(), opts.lead_time, opts.tail_clearance)?;
                 match window_clearance(&model, (t_start, t_end), dragon.board_count(), &opts.clearance) {
                     Ok(c) => {
