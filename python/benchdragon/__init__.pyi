@@ -78,7 +78,8 @@ class Scene:
     def board_count(self) -> int:
         """Boards (223 for the contest's dragon)."""
     def run(self, model: Literal["analytic", "engine"] = "analytic") -> Result:
-        """Runs the study, GIL released; Ctrl-C stops an engine run
+        """Runs the study, GIL released; Ctrl-C stops an engine run at its
+        next step and an analytic run at its next chain solve
         (``KeyboardInterrupt``). Raises ``SceneError``."""
 
 class Result:

@@ -5,9 +5,9 @@
 //! thread, GIL released, waits for it and every [`POLL`] takes the GIL
 //! for a moment to run pending handlers (`PyErr_CheckSignals`). When a
 //! handler raises (Ctrl-C: `KeyboardInterrupt`), the [`CancelToken`] is
-//! cancelled, the worker is joined (an engine run stops at its next step)
-//! and the handler's exception is raised. Work that does not look at the
-//! token (an analytic run, one chunk of a sweep) ends first.
+//! cancelled, the worker is joined (an engine run stops at its next step,
+//! an analytic run, studies and sweep points included, at its next chain
+//! solve) and the handler's exception is raised.
 
 use benchdragon::cancel::CancelToken;
 use pyo3::exceptions::PyRuntimeError;
@@ -16,7 +16,7 @@ use std::sync::mpsc::{channel, RecvTimeoutError};
 use std::time::Duration;
 
 /// How often pending signals are run while work is under way: Ctrl-C is
-/// seen within this, an engine run stops one step later.
+/// seen within this, a run stops one step or chain solve later.
 pub const POLL: Duration = Duration::from_millis(20);
 
 /// Runs `work` on a worker thread with the GIL released; see the module doc.

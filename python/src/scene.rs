@@ -8,7 +8,7 @@ use crate::error::scene_error;
 use crate::interrupt::{no_panic, run_interruptible};
 use crate::json::to_python;
 use crate::result::PyRunResult;
-use benchdragon::run::{run_analytic, run_engine_with_progress};
+use benchdragon::run::{run_analytic_cancellable, run_engine_with_progress};
 use benchdragon::scene::{
     apply_overrides, check_scene, locate_field, parse_config, read_scene_file, Scene, SceneConfig,
     SceneError as RustSceneError, MAX_SWEEP_VALUES,
@@ -228,9 +228,9 @@ impl PyScene {
 
     /// Runs the scene's study with `model` (`"analytic"` or `"engine"`),
     /// as `benchdragon run --model MODEL` does, with the GIL released.
-    /// Ctrl-C stops an engine run at its next step and raises
-    /// `KeyboardInterrupt` (an analytic run ends first: it takes
-    /// milliseconds to seconds). Raises `SceneError` for a scene the model
+    /// Ctrl-C stops an engine run at its next step, and an analytic run
+    /// (studies included) at its next chain solve, and raises
+    /// `KeyboardInterrupt`. Raises `SceneError` for a scene the model
     /// cannot run (a start the dragon cannot trail behind, an engine run
     /// past its step limit).
     #[pyo3(signature = (model = "analytic"))]
@@ -250,7 +250,7 @@ impl PyScene {
             let report = if engine {
                 run_engine_with_progress(&scene, &|_| (), cancel).map(|(report, _)| report)
             } else {
-                run_analytic(&scene)
+                run_analytic_cancellable(&scene, cancel)
             };
             (report, start.elapsed().as_secs_f64())
         })?;

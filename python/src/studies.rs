@@ -5,9 +5,9 @@ use crate::error::{scene_error, sweep_error};
 use crate::interrupt::run_interruptible;
 use crate::result::PyRunResult;
 use crate::scene::{check_values, PyScene};
-use benchdragon::run::{compare_runs, run_analytic, run_engine_with_progress};
-use benchdragon::scene::{Override, SceneError as RustSceneError};
-use benchdragon::sweep::{grid_size, sweep as rust_sweep, SweepError, SweepPoint};
+use benchdragon::run::{compare_runs, run_analytic_cancellable, run_engine_with_progress};
+use benchdragon::scene::Override;
+use benchdragon::sweep::{sweep_cancellable, SweepError, SweepPoint};
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -22,13 +22,14 @@ use std::time::Instant;
 /// `rms_position_error`, `max_speed_error`, `max_position_error_at` and
 /// `max_speed_error_at` (where on the path: t, handle, s, curvature), and
 /// the engine's `max_joint_error`, `max_path_error`, `engine_steps`.
-/// Ctrl-C stops the engine run (`KeyboardInterrupt`).
+/// Ctrl-C stops either run (`KeyboardInterrupt`): the analytic one at its
+/// next chain solve, the engine's at its next step.
 #[pyfunction]
 pub fn compare<'py>(py: Python<'py>, scene: &PyScene) -> PyResult<Bound<'py, PyDict>> {
     let checked = Arc::clone(&scene.scene);
     let (runs, seconds) = run_interruptible(py, |cancel| {
         let start = Instant::now();
-        let runs = run_analytic(&checked).and_then(|a| {
+        let runs = run_analytic_cancellable(&checked, cancel).and_then(|a| {
             let a_seconds = start.elapsed().as_secs_f64();
             run_engine_with_progress(&checked, &|_| (), cancel).map(|(e, figures)| (a, a_seconds, e, figures))
         });
@@ -77,13 +78,10 @@ pub fn compare<'py>(py: Python<'py>, scene: &PyScene) -> PyResult<Bound<'py, PyD
     Ok(out)
 }
 
-/// Grid points run at once between two looks at Ctrl-C, per core.
-const POINTS_PER_CORE: usize = 4;
-
 /// The sweep of `overrides` (the scene's own `set`s first, one value each),
-/// in chunks of the first swept field's values so that a cancelled token
-/// stops it between chunks; the points in the order of the whole grid.
-fn chunked_sweep(
+/// every point's run stopping at its next chain solve once `cancel` is
+/// cancelled; the points in the order of the whole grid.
+fn cancellable_sweep(
     source: &str,
     file: &str,
     fixed: &[Override],
@@ -91,27 +89,7 @@ fn chunked_sweep(
     cancel: &benchdragon::cancel::CancelToken,
 ) -> Result<Vec<SweepPoint>, SweepError> {
     let all: Vec<Override> = fixed.iter().chain(swept).cloned().collect();
-    let total = grid_size(&all)?;
-    let first = &swept[0];
-    let rest = (total / first.values.len().max(1)).max(1);
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let per_chunk = (POINTS_PER_CORE * cores).div_ceil(rest).max(1);
-    let mut points = Vec::with_capacity(total);
-    for values in first.values.chunks(per_chunk) {
-        if cancel.is_cancelled() {
-            return Err(SweepError::Scene(RustSceneError::Cancelled {
-                file: file.to_string(),
-                t: f64::NAN,
-            }));
-        }
-        let mut grid = all.clone();
-        grid[fixed.len()] = Override {
-            field: first.field.clone(),
-            values: values.to_vec(),
-        };
-        points.extend(rust_sweep(source, file, &grid, &|| ())?);
-    }
-    Ok(points)
+    sweep_cancellable(source, file, &all, &|| (), cancel)
 }
 
 /// Runs `scene` (with its `set`s) with the analytic model at every point
@@ -121,8 +99,8 @@ fn chunked_sweep(
 /// `collision_time` (s, NaN where no contact), `colliding_boards` (N, 2,
 /// from 1; 0 where no contact), `min_separation` (m), `peak_speed` (m/s),
 /// `peak_handle`, `peak_time` (s). A value the scene cannot take raises
-/// `SceneError` naming its field. Ctrl-C stops it within a few points per
-/// core.
+/// `SceneError` naming its field. Ctrl-C stops every point's run at its
+/// next chain solve (`KeyboardInterrupt`).
 #[pyfunction]
 pub fn sweep<'py>(py: Python<'py>, scene: &PyScene, grid: &Bound<'py, PyDict>) -> PyResult<Bound<'py, PyDict>> {
     let grid: Vec<(String, Vec<f64>)> = grid
@@ -153,7 +131,7 @@ pub fn sweep<'py>(py: Python<'py>, scene: &PyScene, grid: &Bound<'py, PyDict>) -
         })
         .collect();
     let (source, file) = (&scene.source, &scene.file);
-    let points = run_interruptible(py, |cancel| chunked_sweep(source, file, &fixed, &swept, cancel))?
+    let points = run_interruptible(py, |cancel| cancellable_sweep(source, file, &fixed, &swept, cancel))?
         .map_err(|e| sweep_error(py, e, file, source))?;
     let column = |f: &dyn Fn(&SweepPoint) -> f64| PyArray1::from_vec(py, points.iter().map(f).collect());
     let values = PyDict::new(py);

@@ -30,7 +30,8 @@ pub use self::stream::{run_shard, ShardDone};
 use crate::analytic::min_separation_of;
 use crate::numeric::readable;
 use crate::output::Report;
-use crate::run::run_analytic;
+use crate::cancel::CancelToken;
+use crate::run::run_analytic_cancellable;
 use crate::scene::{apply_overrides, check_scene, parse_config, Override, SceneConfig, SceneError, MAX_SWEEP_POINTS};
 use crate::units::{Meter, MeterPerSecond, Second};
 use rayon::prelude::*;
@@ -135,12 +136,25 @@ pub fn sweep(
     overrides: &[Override],
     on_point: &(dyn Fn() + Sync),
 ) -> Result<Vec<SweepPoint>, SweepError> {
+    sweep_cancellable(source, file, overrides, on_point, &CancelToken::default())
+}
+
+/// Like [`sweep`], but every point's run stops at its next chain solve once
+/// `cancel` is cancelled (the points not started fail at once), the sweep
+/// failing with [`SceneError::Cancelled`].
+pub fn sweep_cancellable(
+    source: &str,
+    file: &str,
+    overrides: &[Override],
+    on_point: &(dyn Fn() + Sync),
+    cancel: &CancelToken,
+) -> Result<Vec<SweepPoint>, SweepError> {
     let n = grid_size(overrides)?;
     let base = parse_config(source, file)?;
     (0..n)
         .into_par_iter()
         .map(|k| {
-            let point = run_point(&base, source, file, overrides, k)?;
+            let point = run_point_cancellable(&base, source, file, overrides, k, cancel)?;
             on_point();
             Ok(point)
         })
@@ -156,6 +170,18 @@ fn run_point(
     overrides: &[Override],
     index: usize,
 ) -> Result<SweepPoint, SweepError> {
+    run_point_cancellable(base, source, file, overrides, index, &CancelToken::default())
+}
+
+/// [`run_point`], its run stopping once `cancel` is cancelled.
+fn run_point_cancellable(
+    base: &SceneConfig,
+    source: &str,
+    file: &str,
+    overrides: &[Override],
+    index: usize,
+    cancel: &CancelToken,
+) -> Result<SweepPoint, SweepError> {
     let values = grid_point(overrides, index);
     let config = apply_overrides(base, &values).map_err(|(field, message)| SweepError::Set {
         value: values.iter().find(|v| v.0 == field).map_or(f64::NAN, |v| v.1),
@@ -163,7 +189,7 @@ fn run_point(
         message,
     })?;
     let scene = check_scene(config, source, file).map_err(|e| at_point(e, &values))?;
-    let report = run_analytic(&scene).map_err(|e| at_point(e, &values))?;
+    let report = run_analytic_cancellable(&scene, cancel).map_err(|e| at_point(e, &values))?;
     Ok(figures(&report, values))
 }
 
