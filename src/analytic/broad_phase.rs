@@ -34,7 +34,7 @@ impl Disc {
     }
 
     /// Whether the two discs come closer than `margin` (m).
-    fn within(&self, other: &Disc, margin: Meter) -> bool {
+    pub fn within(&self, other: &Disc, margin: Meter) -> bool {
         let reach = self.r + other.r + margin;
         let (ex, ey) = (other.x - self.x, other.y - self.y);
         ex * ex + ey * ey < reach * reach

@@ -67,15 +67,45 @@ impl BoardPose {
 /// 0 touching, < 0 overlapping.
 pub fn sat_gap(a: &BoardPose, b: &BoardPose) -> Meter {
     let d = b.centre - a.centre;
-    let axes = [
+    sat_axes(a, b)
+        .iter()
+        .map(|n| axis_gap(a, b, &d, n))
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// [`sat_gap`], or `None` as soon as one axis shows it is above `bound`
+/// (m): the gap is the largest of the four axes' gaps, so one of them
+/// above `bound` puts it above. When it returns a value, that value is
+/// [`sat_gap`]'s to the last bit (the same axes, the same arithmetic, the
+/// same order). For searches of the smallest gap that skip pairs that
+/// cannot beat the best so far.
+pub fn sat_gap_unless_above(a: &BoardPose, b: &BoardPose, bound: Meter) -> Option<Meter> {
+    let d = b.centre - a.centre;
+    let mut gap = f64::NEG_INFINITY;
+    for n in &sat_axes(a, b) {
+        let g = axis_gap(a, b, &d, n);
+        if g > bound {
+            return None;
+        }
+        gap = gap.max(g);
+    }
+    Some(gap)
+}
+
+/// The four edge normals the gap is measured along.
+fn sat_axes(a: &BoardPose, b: &BoardPose) -> [Vector2<f64>; 4] {
+    [
         a.axis,
         Vector2::new(-a.axis.y, a.axis.x),
         b.axis,
         Vector2::new(-b.axis.y, b.axis.x),
-    ];
-    axes.iter()
-        .map(|n| d.dot(n).abs() - a.radius_along(n) - b.radius_along(n))
-        .fold(f64::NEG_INFINITY, f64::max)
+    ]
+}
+
+/// The gap (m) between the projections of `a` and `b` (centres `d` apart)
+/// on the unit vector `n`.
+fn axis_gap(a: &BoardPose, b: &BoardPose, d: &Vector2<f64>, n: &Vector2<f64>) -> Meter {
+    d.dot(n).abs() - a.radius_along(n) - b.radius_along(n)
 }
 
 #[cfg(test)]

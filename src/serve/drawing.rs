@@ -9,18 +9,18 @@
 //! `path` (points × (x, y), metres). The header gives the counts, the
 //! frame times, the boards, the CLI's summary, the first contact (its state
 //! is the last frame) or else the smallest clearance over 16 of the drawn
-//! frames (evenly spread, the last kept: a cost of about 0.2 ms a frame),
-//! and the fastest handle.
+//! frames (evenly spread, the last kept; one search over all 16, pruned by
+//! the best gap so far, [`min_separation_over`]: about 0.05 ms a frame for
+//! question 1), and the fastest handle.
 //!
 //! At most [`MAX_DRAWN_FRAMES`] frames are sent, evenly spread, first and
 //! last kept (`Float32` rounds positions to about 4 µm at 30 m, far below a
 //! pixel); the full table is only in the downloaded results.
 
-use crate::analytic::{min_separation_of, PairGap};
+use crate::analytic::{min_separation_over, PairGap};
 use crate::chain::ChainState;
 use crate::output::{path_around, subsample as spread, summary_json, Report};
 use crate::scene::Scene;
-use rayon::prelude::*;
 use serde_json::json;
 
 /// The first bytes of every drawing.
@@ -90,12 +90,14 @@ pub fn drawing_bytes(scene: &Scene, report: &Report) -> Vec<u8> {
     pack(&header, &frames, &ratio, &path)
 }
 
-/// The smallest clearance over [`CLEARANCE_FRAMES`] of the drawn frames.
+/// The smallest clearance over [`CLEARANCE_FRAMES`] of the drawn frames
+/// (one search over all of them, pruned by the best so far).
 fn smallest_clearance(scene: &Scene, frames: &[&ChainState]) -> Option<PairGap> {
-    spread(frames.len(), CLEARANCE_FRAMES)
-        .par_iter()
-        .filter_map(|&i| min_separation_of(&scene.dragon, frames[i], CLEARANCE_MARGIN))
-        .min_by(|a, b| a.gap.total_cmp(&b.gap).then(a.t.total_cmp(&b.t)))
+    let searched: Vec<&ChainState> = spread(frames.len(), CLEARANCE_FRAMES)
+        .into_iter()
+        .map(|i| frames[i])
+        .collect();
+    min_separation_over(&scene.dragon, &searched, CLEARANCE_MARGIN)
 }
 
 /// Each handle's largest ratio of its speed to the head's in the same frame

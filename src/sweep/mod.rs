@@ -28,9 +28,9 @@ pub use self::shard_file::{ShardFileError, ShardHeader};
 pub use self::stream::{run_shard, ShardDone};
 
 use crate::analytic::min_separation_of;
+use crate::cancel::CancelToken;
 use crate::numeric::readable;
 use crate::output::Report;
-use crate::cancel::CancelToken;
 use crate::run::run_analytic_cancellable;
 use crate::scene::{apply_overrides, check_scene, parse_config, Override, SceneConfig, SceneError, MAX_SWEEP_POINTS};
 use crate::units::{Meter, MeterPerSecond, Second};
