@@ -57,6 +57,10 @@ fn assert_cancelled<T>(what: &str, result: Result<T, StudyError>, latency: Durat
         Err(other) => panic!("{what}: expected Cancelled, got {other}"),
         Ok(_) => panic!("{what}: the study finished although cancelled"),
     }
+    assert_prompt(what, latency);
+}
+
+fn assert_prompt(what: &str, latency: Duration) {
     println!(
         "{what}: returned {:.3} ms after the cancel",
         latency.as_secs_f64() * 1e3
@@ -124,11 +128,7 @@ fn a_scene_run_passes_its_token_to_the_studies() {
         Err(other) => panic!("expected Cancelled, got {other}"),
         Ok(_) => panic!("the run finished although cancelled"),
     }
-    println!(
-        "question 4's scene: returned {:.3} ms after the cancel",
-        latency.as_secs_f64() * 1e3
-    );
-    assert!(latency < PROMPT, "returned {latency:?} after the cancel");
+    assert_prompt("question 4's scene", latency);
 }
 
 #[test]

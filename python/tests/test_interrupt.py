@@ -1,6 +1,7 @@
-"""Ctrl-C (SIGINT) stops an engine run: the run releases the GIL, the
-caller's thread runs Python's signal handlers, and the engine stops at its
-next step."""
+"""Ctrl-C (SIGINT) stops a run: the run releases the GIL, the caller's
+thread runs Python's signal handlers, and the engine stops at its next
+step, an analytic run (its study and every sweep point included) at its
+next chain solve."""
 
 import signal
 import subprocess
@@ -23,10 +24,12 @@ print("finished", flush=True)
 """
 
 
-def test_sigint_stops_an_engine_run_promptly():
-    # Question 1 by the engine: 36 000 steps, about 15 s of CPU.
+def interrupt_child(what: str, script: str, *args: str) -> float:
+    """Runs `script` with `args` in a child interpreter, sends it SIGINT a
+    second after it prints "running", checks that it stopped with
+    KeyboardInterrupt, and returns the seconds from the signal to its exit."""
     child = subprocess.Popen(
-        [sys.executable, "-c", SCRIPT, str(ROOT / "scenes" / "q1_coil_in.ron")],
+        [sys.executable, "-c", script, *args],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
@@ -34,10 +37,10 @@ def test_sigint_stops_an_engine_run_promptly():
     try:
         assert child.stdout.readline() == "running\n"
         time.sleep(1.0)
-        assert child.poll() is None, "the engine run ended before it could be interrupted"
+        assert child.poll() is None, f"the {what} ended before it could be interrupted"
         sent = time.monotonic()
         child.send_signal(signal.SIGINT)
-        out, err = child.communicate(timeout=30)
+        out, err = child.communicate(timeout=60)
         stopped_after = time.monotonic() - sent
     finally:
         if child.poll() is None:
@@ -46,10 +49,16 @@ def test_sigint_stops_an_engine_run_promptly():
     assert "finished" not in out
     assert "KeyboardInterrupt" in err
     assert child.returncode != 0
+    print(f"{what}: SIGINT to exit {stopped_after:.3f} s")
+    return stopped_after
+
+
+def test_sigint_stops_an_engine_run_promptly():
+    # Question 1 by the engine: 36 000 steps, about 15 s of CPU.
+    stopped_after = interrupt_child("engine run", SCRIPT, str(ROOT / "scenes" / "q1_coil_in.ron"))
     # Seen within 20 ms, one engine step (well under a millisecond) later
     # stopped; the bound leaves room for a loaded machine and Python's exit.
     assert stopped_after < 5.0, stopped_after
-    print(f"SIGINT to exit: {stopped_after:.3f} s")
 
 
 def test_a_run_on_another_thread_is_not_disturbed():
@@ -103,32 +112,9 @@ print(f"finished after {time.monotonic() - start:.3f} s", flush=True)
 
 
 def interrupt_long_analytic(how: str) -> float:
-    """Starts the long analytic `how` ("run" or "sweep") in a child, sends
-    it SIGINT after a second, and returns the seconds from the signal to
-    the child's exit."""
-    child = subprocess.Popen(
-        [sys.executable, "-c", LONG_ANALYTIC, str(ROOT / "scenes" / "q4_turnaround.ron"), how],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
-    try:
-        assert child.stdout.readline() == "running\n"
-        time.sleep(1.0)
-        assert child.poll() is None, "the analytic run ended before it could be interrupted"
-        sent = time.monotonic()
-        child.send_signal(signal.SIGINT)
-        out, err = child.communicate(timeout=60)
-        stopped_after = time.monotonic() - sent
-    finally:
-        if child.poll() is None:
-            child.kill()
-    assert "interrupted after" in out, (out, err)
-    assert "finished" not in out
-    assert "KeyboardInterrupt" in err
-    assert child.returncode != 0
-    print(f"{how}: SIGINT to exit {stopped_after:.3f} s")
-    return stopped_after
+    """Interrupts the long analytic `how` ("run" or "sweep") a second in;
+    the seconds from the signal to the child's exit."""
+    return interrupt_child(f"analytic {how}", LONG_ANALYTIC, str(ROOT / "scenes" / "q4_turnaround.ron"), how)
 
 
 def test_sigint_stops_an_analytic_study_promptly():
