@@ -12,6 +12,19 @@
 //!   where the handle is and where it will be, so the error left is second
 //!   order in the prediction error; rapier then solves every joint row
 //!   (hinges, head, slots) together. No pose is ever written by hand.
+//!
+//! # Cost
+//!
+//! The new frames are written in one pass over the ground body's joints
+//! (`ImpulseJointSet::map_attached_joints_mut`), which are exactly the path
+//! joints. `ImpulseJointSet::get_mut` per joint, as before, did the same
+//! writes but also queued each joint as "modified", and rapier 0.36 turns
+//! every queued joint into an island link event that its island manager
+//! replays in the next step (a hash lookup per joint: about 2 % of a step
+//! on question 1). Either way rapier rebuilds its joint assembly (colouring,
+//! SIMD chunks, builders) in every step, since a joint's frames are baked
+//! into its builder; that rebuild, about 10 % of a step, is the price of
+//! moving the slots, and no rapier 0.36 API changes a frame without it.
 
 use super::convert::to_rapier;
 use super::projection::{project, OnPath};
@@ -35,6 +48,9 @@ pub(crate) struct Driver {
     /// Slot anchor (m) and unit axis of handle i at index i − 1, computed
     /// while the world is borrowed immutably, then written into the joints.
     slots: Vec<(Point2<f64>, Vector2<f64>)>,
+    /// Index into `joints` (and `slots`) of each path joint, by the arena
+    /// index of its handle (`usize::MAX` for a joint that is not one).
+    slot_of: Vec<usize>,
     /// Predicted path parameter of each handle at the end of the step, and
     /// the path sample there: the warm start of the next health check.
     pub predicted: OnPath,
@@ -63,8 +79,17 @@ impl Driver {
             }
         }
         let v_prev = (0..n).map(|i| state.tangent[i] * state.speed[i]).collect();
+        let mut slot_of = Vec::new();
+        for (k, &joint) in joints.iter().enumerate() {
+            let index = joint.into_raw_parts().0 as usize;
+            if slot_of.len() <= index {
+                slot_of.resize(index + 1, usize::MAX);
+            }
+            slot_of[index] = k;
+        }
         Self {
             slots: vec![(Point2::origin(), Vector2::x()); joints.len()],
+            slot_of,
             joints,
             v_prev,
             dt_prev: 0.0,
@@ -119,16 +144,33 @@ impl Driver {
                 self.slots[i - 1] = (target.point, axis);
             }
         }
-        for (&joint, &(anchor, axis)) in self.joints.iter().zip(&self.slots) {
-            if let Some(j) = cw.world.impulse_joints.get_mut(joint, false) {
-                j.data
-                    .set_local_anchor1(to_rapier(anchor))
-                    .set_local_axis1(to_rapier_dir(axis));
-            }
+        if correcting {
+            // One pass over the ground's joints (the path joints) rather
+            // than a `get_mut` per joint: see the module doc.
+            let (joints, slots, slot_of) = (&self.joints, &self.slots, &self.slot_of);
+            cw.world
+                .impulse_joints
+                .map_attached_joints_mut(cw.ground, |_, _, handle, joint| {
+                    if let Some(&(anchor, axis)) = slot_of_joint(joints, slot_of, handle).and_then(|k| slots.get(k)) {
+                        joint
+                            .data
+                            .set_local_anchor1(to_rapier(anchor))
+                            .set_local_axis1(to_rapier_dir(axis));
+                    }
+                });
         }
         self.dt_prev = dt;
         Ok(())
     }
+}
+
+/// The index into the path joints `joints` of the joint `handle`, if it is
+/// one (`slot_of` maps arena indices to indices into `joints`).
+fn slot_of_joint(joints: &[ImpulseJointHandle], slot_of: &[usize], handle: ImpulseJointHandle) -> Option<usize> {
+    slot_of
+        .get(handle.into_raw_parts().0 as usize)
+        .copied()
+        .filter(|&k| joints.get(k) == Some(&handle))
 }
 
 /// A unit direction as a rapier vector.
