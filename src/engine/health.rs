@@ -3,11 +3,13 @@
 //! and the figure. The same pass records each handle's nearest path
 //! parameter, which the next step's prediction starts from.
 
+use super::convert::point_from_rapier;
 use super::projection::{project, OnPath};
 use super::world::ChainWorld;
 use super::{EngineError, EngineSettings};
 use crate::path::Path;
 use crate::units::{Meter, Second};
+use nalgebra::Point2;
 
 /// Largest figures seen by one check (m).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -39,7 +41,10 @@ pub(crate) fn check(
                 figure: "position",
             });
         }
-        if !body.rotation().angle().is_finite() {
+        // The rotation's cosine and sine, not its angle: an `atan2` per
+        // board was 1 % of a step, and a NaN in either shows here too.
+        let rotation = body.rotation();
+        if !(rotation.re.is_finite() && rotation.im.is_finite()) {
             return Err(EngineError::NonFinite {
                 t,
                 board: k,
@@ -57,7 +62,7 @@ pub(crate) fn check(
     }
     let n = cw.handle_count();
     for i in 0..n {
-        let (x, _) = cw.handle_motion(i);
+        let x = handle_position(cw, i);
         let (board, other) = match i {
             0 => (0, Some(cw.head_position())),
             _ if i + 1 < n => (i - 1, Some(cw.front_hole(i))),
@@ -93,4 +98,11 @@ pub(crate) fn check(
         now.at[i] = sample;
     }
     Ok(figures)
+}
+
+/// World position (m) of handle `i` as carried by its board: the position
+/// half of `ChainWorld::handle_motion`, without the velocity it does not need.
+fn handle_position(cw: &ChainWorld, i: usize) -> Point2<f64> {
+    let (k, local) = cw.handle_anchor(i);
+    point_from_rapier(cw.world.bodies[cw.boards[k]].position().transform_point(local))
 }
