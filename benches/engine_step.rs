@@ -3,6 +3,9 @@
 //! runs the speed goals name: the 300 s of question 1 (goal ≤ 5 s) and the
 //! 200 s of question 4 (goal ≤ 10 s), both at the default settings.
 //!
+//! `engine_step/turnaround_32_sweeps` times the step that dominates
+//! question 4: on the S-curve at 32 Gauss–Seidel sweeps per substep.
+//!
 //! The step bench times 600 steps (5 s of simulated time) on a model built
 //! afresh, untimed, for each iteration, and reports the time per step:
 //! stepped on for ever, the head would reach the spiral's centre (at 60 Hz
@@ -12,7 +15,7 @@ use benchdragon::analytic::{HeadMotion, HeadSpec};
 use benchdragon::dragon::DragonSpec;
 use benchdragon::engine::{EngineModel, EngineSettings};
 use benchdragon::path::Spiral;
-use benchdragon::run::run_engine;
+use benchdragon::run::{head_motion, run_engine};
 use benchdragon::scene::load_scene;
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
 use std::time::Duration;
@@ -56,6 +59,48 @@ fn engine_step(c: &mut Criterion) {
     group.finish();
 }
 
+/// One engine step on question 4's S-curve at the most sweeps the error
+/// control uses (32 per substep), which it holds from the turnaround on:
+/// about half of question 4's 24,000 steps are these, and they take about
+/// four fifths of its instructions (8.8 M each against 2.0 M at one
+/// sweep). 120 steps (1 s) from t = 5 s, on a model built afresh, untimed,
+/// for each iteration.
+fn engine_step_turnaround(c: &mut Criterion) {
+    const TURN_STEPS: u64 = 120;
+    let file = format!("{}/scenes/q4_turnaround.ron", env!("CARGO_MANIFEST_DIR"));
+    let scene = match load_scene(std::path::Path::new(&file)) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("q4_turnaround: {e}");
+            return;
+        }
+    };
+    let settings = EngineSettings {
+        pgs_iterations: scene.engine.max_pgs_iterations,
+        ..scene.engine
+    };
+    let build = || EngineModel::new(scene.path.as_ref(), &scene.dragon, head_motion(&scene), settings, 5.0);
+    if let Err(e) = build() {
+        eprintln!("engine model could not be built for the turnaround: {e}");
+        return;
+    }
+    let mut group = c.benchmark_group("engine_step");
+    group.throughput(Throughput::Elements(TURN_STEPS));
+    group.bench_function("turnaround_32_sweeps", |b| {
+        b.iter_batched(
+            || build().expect("engine model"),
+            |mut model| {
+                for _ in 0..TURN_STEPS {
+                    model.step().expect("engine step");
+                }
+                model
+            },
+            BatchSize::PerIteration,
+        )
+    });
+    group.finish();
+}
+
 /// One whole engine run of a scene in `scenes/` at its default settings.
 fn engine_runs(c: &mut Criterion) {
     let mut group = c.benchmark_group("engine_run");
@@ -84,5 +129,5 @@ fn engine_runs(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, engine_step, engine_runs);
+criterion_group!(benches, engine_step, engine_step_turnaround, engine_runs);
 criterion_main!(benches);
