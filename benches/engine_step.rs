@@ -13,11 +13,12 @@
 
 use benchdragon::analytic::{HeadMotion, HeadSpec};
 use benchdragon::dragon::DragonSpec;
-use benchdragon::engine::{EngineModel, EngineSettings};
+use benchdragon::engine::{EngineError, EngineModel, EngineSettings};
 use benchdragon::path::Spiral;
 use benchdragon::run::{head_motion, run_engine};
 use benchdragon::scene::load_scene;
-use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
+use criterion::measurement::WallTime;
+use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkGroup, Criterion, Throughput};
 use std::time::Duration;
 
 /// The binary's allocator (see `Cargo.toml`), so that the benches time what `run` does.
@@ -42,21 +43,31 @@ fn engine_step(c: &mut Criterion) {
             eprintln!("engine model could not be built for {name}: {e}");
             continue;
         }
-        // Each iteration: a fresh model (built untimed), then STEPS steps.
-        group.bench_function(name, |b| {
-            b.iter_batched(
-                || build().expect("engine model"),
-                |mut model| {
-                    for _ in 0..STEPS {
-                        model.step().expect("engine step");
-                    }
-                    model
-                },
-                BatchSize::PerIteration,
-            )
-        });
+        bench_steps(&mut group, name, &build, STEPS);
     }
     group.finish();
+}
+
+/// Benches `steps` engine steps as `name`; each iteration steps a fresh
+/// model from `build`, built untimed.
+fn bench_steps<'p>(
+    group: &mut BenchmarkGroup<'_, WallTime>,
+    name: &str,
+    build: &dyn Fn() -> Result<EngineModel<'p>, EngineError>,
+    steps: u64,
+) {
+    group.bench_function(name, |b| {
+        b.iter_batched(
+            || build().expect("engine model"),
+            |mut model| {
+                for _ in 0..steps {
+                    model.step().expect("engine step");
+                }
+                model
+            },
+            BatchSize::PerIteration,
+        )
+    });
 }
 
 /// One engine step on question 4's S-curve at the most sweeps the error
@@ -86,18 +97,7 @@ fn engine_step_turnaround(c: &mut Criterion) {
     }
     let mut group = c.benchmark_group("engine_step");
     group.throughput(Throughput::Elements(TURN_STEPS));
-    group.bench_function("turnaround_32_sweeps", |b| {
-        b.iter_batched(
-            || build().expect("engine model"),
-            |mut model| {
-                for _ in 0..TURN_STEPS {
-                    model.step().expect("engine step");
-                }
-                model
-            },
-            BatchSize::PerIteration,
-        )
-    });
+    bench_steps(&mut group, "turnaround_32_sweeps", &build, TURN_STEPS);
     group.finish();
 }
 
