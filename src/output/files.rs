@@ -26,7 +26,7 @@ use super::{
     Labels, OutputConfig, OutputError, PlotError, Report,
 };
 use crate::path::Path;
-use rust_xlsxwriter::{Worksheet, XlsxError};
+use rust_xlsxwriter::{Workbook, Worksheet, XlsxError};
 use std::sync::{Mutex, PoisonError};
 
 /// Which files beyond the data files a run writes.
@@ -134,6 +134,8 @@ fn make(report: &Report, path: Option<&dyn Path>, options: FileOptions) -> Made 
     let workbook = Slot::default();
     let pictures = Slot::default();
     let animation = Slot::default();
+    // The saved trajectory workbook, still holding its cells.
+    let spent: Slot<Workbook> = Slot::default();
     // The trajectory workbook's two filled sheets, until both are there.
     let sheets: Mutex<[Option<Result<Worksheet, XlsxError>>; 2]> = Mutex::new([None, None]);
     let drawable = !report.states.is_empty() || report.study_plot.is_some();
@@ -150,7 +152,7 @@ fn make(report: &Report, path: Option<&dyn Path>, options: FileOptions) -> Made 
                         .into_iter()
                         .enumerate()
                     {
-                        let (sheets, workbook) = (&sheets, &workbook);
+                        let (sheets, workbook, spent) = (&sheets, &workbook, &spent);
                         s.spawn_fifo(move |_| {
                             let sheet = trajectory_sheet(report, options.labels, which);
                             let both = {
@@ -163,7 +165,13 @@ fn make(report: &Report, path: Option<&dyn Path>, options: FileOptions) -> Made 
                             };
                             // The sheet filled last saves the workbook.
                             if let Some([Some(positions), Some(speeds)]) = both {
-                                put(workbook, positions.and_then(|p| sheets_workbook(p, speeds?)));
+                                match positions.and_then(|p| sheets_workbook(report, p, speeds?)) {
+                                    Ok((bytes, cells)) => {
+                                        put(workbook, Ok(bytes));
+                                        put(spent, cells);
+                                    }
+                                    Err(e) => put(workbook, Err(e)),
+                                }
                             }
                         });
                     }
@@ -181,12 +189,26 @@ fn make(report: &Report, path: Option<&dyn Path>, options: FileOptions) -> Made 
             s.spawn_fifo(|_| put(&csv, trajectory_csv(report)));
         }
     });
+    if let Some(cells) = take(spent) {
+        free_aside(cells);
+    }
     Made {
         csv: take(csv),
         workbook: take(workbook),
         pictures: take(pictures),
         animation: take(animation),
     }
+}
+
+/// Frees `garbage` on a thread of its own, so that nothing waits for it:
+/// the saved workbook's 200,000 cells take about 3 ms to free, which
+/// would otherwise come between the last job and writing the folder. If
+/// no thread can be started, `garbage` is freed here.
+fn free_aside<T: Send + 'static>(garbage: T) {
+    // A failed spawn drops the closure, and with it `garbage`, at once.
+    let _ = std::thread::Builder::new()
+        .name("benchdragon-free".into())
+        .spawn(move || drop(garbage));
 }
 
 /// The data files in their fixed order: `trajectory.csv`, the workbook, the

@@ -175,14 +175,34 @@ pub(super) fn trajectory_sheet(
     }
 }
 
-/// The trajectory workbook of its two filled sheets, as xlsx bytes: the
-/// same bytes however the sheets were filled (the workbook numbers its
-/// strings and formats in sheet order when it saves).
-pub(super) fn sheets_workbook(positions: Worksheet, speeds: Worksheet) -> Result<Vec<u8>, XlsxError> {
+/// Bytes of the saved container for each cell, a little more than the
+/// 10.5 measured on question 1's workbook (2.12 MB for 202,000 cells at
+/// six decimals, deflate level 1), so that the buffer is reserved once
+/// instead of grown and copied a dozen times.
+const SAVED_BYTES_PER_CELL: usize = 12;
+
+/// What every workbook holds besides its cells (styles, theme, strings,
+/// zip headers), reserved on top (bytes).
+const SAVED_BYTES_FIXED: usize = 64 * 1024;
+
+/// The trajectory workbook of its two filled sheets, as xlsx bytes, and
+/// the workbook itself, still holding every cell: the same bytes however
+/// the sheets were filled (the workbook numbers its strings and formats in
+/// sheet order when it saves). Freeing 200,000 cells takes milliseconds,
+/// so the caller decides when and where (see `files.rs`).
+pub(super) fn sheets_workbook(
+    report: &Report,
+    positions: Worksheet,
+    speeds: Worksheet,
+) -> Result<(Vec<u8>, Workbook), XlsxError> {
+    // An x, a y and a speed per handle and sample.
+    let cells = 3 * report.dragon.handle_count() * report.states.len();
     let mut wb = workbook()?;
     wb.push_worksheet(positions);
     wb.push_worksheet(speeds);
-    wb.save_to_buffer()
+    let mut bytes = Vec::with_capacity(SAVED_BYTES_FIXED + SAVED_BYTES_PER_CELL * cells);
+    wb.save_to_writer(&mut bytes)?;
+    Ok((bytes, wb))
 }
 
 /// The positions-and-speeds workbook of a trajectory, as xlsx bytes (its
@@ -192,7 +212,7 @@ pub fn trajectory_workbook(report: &Report, labels: Labels) -> Result<Vec<u8>, X
         || trajectory_sheet(report, labels, TrajectorySheet::Positions),
         || trajectory_sheet(report, labels, TrajectorySheet::Speeds),
     );
-    sheets_workbook(positions?, speeds?)
+    Ok(sheets_workbook(report, positions?, speeds?)?.0)
 }
 
 /// The one-sheet workbook of all handles at one instant (`result2`), its

@@ -119,7 +119,7 @@ pub(in crate::output) fn io(path: &Path) -> impl FnOnce(std::io::Error) -> Outpu
 /// Writes `files` as the folder `out/<name>`, replacing an older one.
 /// Returns the folder.
 pub fn write_report(out: &Path, name: &str, files: &[(String, Vec<u8>)]) -> Result<PathBuf, OutputError> {
-    let mut dirs = write_reports(out, &[(name.to_string(), files.to_vec())])?;
+    let mut dirs = write_folders(out, &[(name, files)])?;
     Ok(dirs.remove(0))
 }
 
@@ -130,11 +130,17 @@ pub type ReportFolder = (String, Vec<(String, Vec<u8>)>);
 /// all temporary folders first, then the swaps (see the module doc).
 /// Returns the folders in order.
 pub fn write_reports(out: &Path, reports: &[ReportFolder]) -> Result<Vec<PathBuf>, OutputError> {
-    for (i, (name, files)) in reports.iter().enumerate() {
+    let folders: Vec<(&str, &[(String, Vec<u8>)])> = reports.iter().map(|(n, f)| (n.as_str(), f.as_slice())).collect();
+    write_folders(out, &folders)
+}
+
+/// [`write_reports`] of borrowed folders: (name, files).
+fn write_folders(out: &Path, reports: &[(&str, &[(String, Vec<u8>)])]) -> Result<Vec<PathBuf>, OutputError> {
+    for (i, &(name, files)) in reports.iter().enumerate() {
         check_name(name)?;
-        if reports[..i].iter().any(|(n, _)| n == name) {
+        if reports[..i].iter().any(|&(n, _)| n == name) {
             return Err(OutputError::BadName {
-                name: name.clone(),
+                name: name.to_string(),
                 why: "two reports would be written to the same folder".into(),
             });
         }
@@ -169,20 +175,33 @@ pub fn write_reports(out: &Path, reports: &[ReportFolder]) -> Result<Vec<PathBuf
             use std::os::unix::fs::PermissionsExt as _;
             std::fs::set_permissions(tmp.path(), std::fs::Permissions::from_mode(0o755)).map_err(io(tmp.path()))?;
         }
-        for (file, bytes) in files {
-            let p = tmp.path().join(file);
-            std::fs::write(&p, bytes).map_err(io(&p))?;
-        }
+        write_files(tmp.path(), files)?;
         partials.push(tmp);
     }
     test_pause();
     let mut dirs = Vec::with_capacity(reports.len());
-    for ((name, _), tmp) in reports.iter().zip(partials) {
+    for (&(name, _), tmp) in reports.iter().zip(partials) {
         let dest = out.join(name);
         swap_in(out, name, tmp, &dest, true)?;
         dirs.push(dest);
     }
     Ok(dirs)
+}
+
+/// Writes `files` into `folder`, on all cores: copying a question's 9 MB
+/// into the page cache takes about 9 ms on one. The first failure in the
+/// files' order is the one reported, however the writes were spread.
+fn write_files(folder: &Path, files: &[(String, Vec<u8>)]) -> Result<(), OutputError> {
+    use rayon::prelude::*;
+    let written: Vec<Result<(), OutputError>> = files
+        .par_iter()
+        .with_max_len(1)
+        .map(|(file, bytes)| {
+            let p = folder.join(file);
+            std::fs::write(&p, bytes).map_err(io(&p))
+        })
+        .collect();
+    written.into_iter().collect()
 }
 
 /// Runs `write` holding the lock on `out` (see the module doc), for
