@@ -29,7 +29,8 @@ use crate::chain::ChainState;
 use crate::dragon::DragonSpec;
 use crate::path::Path;
 use crate::units::Second;
-use serde_json::{json, Value};
+use serde::Serialize;
+use serde_json::Value;
 
 /// Most frames kept per model (default of [`Animation::max_frames`]).
 pub const DEFAULT_MAX_FRAMES: usize = 2000;
@@ -156,15 +157,33 @@ pub enum AnimateError {
 }
 
 /// The animation page as HTML text.
+///
+/// The data is written straight from the frames into the page (no JSON
+/// value tree: for question 1 that tree was 200,000 numbers and about
+/// 30 MB of fresh memory for a 1.4 MB page); its bytes are those of
+/// `serde_json::to_string(&page_data(animation))`, which a test checks.
 pub fn animation_html(animation: &Animation<'_>) -> Result<String, AnimateError> {
-    let data = page_data(animation)?;
+    let data = page_struct(animation)?;
+    let mut json = Vec::with_capacity(data.size_hint());
+    serde_json::to_writer(&mut json, &data).expect("the page's data always serialises");
+    let json = String::from_utf8(json).expect("serde_json writes UTF-8");
     // `</` must not end the <script> element that holds the data early.
-    let json = serde_json::to_string(&data)
-        .expect("JSON values always serialise")
-        .replace("</", "<\\/");
-    Ok(PAGE
-        .replace("__TITLE__", &html_escape(animation.title))
-        .replace("__DATA__", &json))
+    // Only the title and the labels can hold it: numbers and keys cannot.
+    let json = if json.contains("</") {
+        json.replace("</", "<\\/")
+    } else {
+        json
+    };
+    let page = PAGE.replace("__TITLE__", &html_escape(animation.title));
+    // `page.replace("__DATA__", &json)`, without a second copy of the data.
+    let mut html = String::with_capacity(page.len() + json.len());
+    let mut pieces = page.split("__DATA__");
+    html.push_str(pieces.next().unwrap_or_default());
+    for piece in pieces {
+        html.push_str(&json);
+        html.push_str(piece);
+    }
+    Ok(html)
 }
 
 /// The animation page of one report: its samples and contact, titled by
@@ -182,6 +201,92 @@ pub fn report_animation(report: &Report, path: Option<&dyn Path>) -> Result<Stri
 /// `label`, `t` (s), `xy` (one flat list per frame), `v` (speeds in
 /// 1/scale m/s) and `contact` (`{t, boards}` 0-based, or null).
 pub fn page_data(animation: &Animation<'_>) -> Result<Value, AnimateError> {
+    Ok(serde_json::to_value(page_struct(animation)?).expect("the page's data always serialises"))
+}
+
+/// The page's data, its fields in the order of `serde_json`'s sorted
+/// object keys, so that it serialises to the bytes of its [`Value`].
+#[derive(Serialize)]
+struct PageData<'a> {
+    length: Vec<f64>,
+    models: Vec<ModelData<'a>>,
+    path: Vec<i64>,
+    scale: f64,
+    title: &'a str,
+    width: Vec<f64>,
+}
+
+/// One model of [`PageData`], fields in sorted order.
+#[derive(Serialize)]
+struct ModelData<'a> {
+    contact: Option<ContactData>,
+    label: &'a str,
+    t: Vec<f64>,
+    v: Frames<'a>,
+    xy: Frames<'a>,
+}
+
+/// A model's contact, fields in sorted order.
+#[derive(Serialize)]
+struct ContactData {
+    boards: [usize; 2],
+    t: f64,
+}
+
+/// The kept frames' speeds or positions, as one list of integers (in
+/// 1/[`SCALE`]) per frame, made while they are written.
+struct Frames<'a> {
+    frames: Vec<&'a ChainState>,
+    positions: bool,
+}
+
+/// One frame of [`Frames`].
+struct Frame<'a> {
+    frame: &'a ChainState,
+    positions: bool,
+}
+
+/// `v` in 1/[`SCALE`], rounded to the nearest integer.
+fn quantised(v: f64) -> i64 {
+    (v * SCALE).round() as i64
+}
+
+impl Serialize for Frames<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_seq(self.frames.iter().map(|&frame| Frame {
+            frame,
+            positions: self.positions,
+        }))
+    }
+}
+
+impl Serialize for Frame<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let f = self.frame;
+        if self.positions {
+            serializer.collect_seq(f.position.iter().flat_map(|p| [quantised(p.x), quantised(p.y)]))
+        } else {
+            serializer.collect_seq(f.speed.iter().map(|&v| if v.is_finite() { quantised(v) } else { 0 }))
+        }
+    }
+}
+
+impl PageData<'_> {
+    /// A little more than the serialised length (bytes): at most 8 bytes
+    /// per integer of positions (sign, up to 6 digits, comma; 0.1 mm
+    /// within 100 m), 7 per speed, 25 per other number.
+    fn size_hint(&self) -> usize {
+        let mut n = 4096 + self.title.len() + 8 * self.path.len() + 25 * (self.length.len() + self.width.len());
+        for m in &self.models {
+            let handles = m.xy.frames.first().map_or(0, |f| f.position.len());
+            n += m.label.len() + 25 * m.t.len() + m.xy.frames.len() * (2 * 8 + 7) * handles;
+        }
+        n
+    }
+}
+
+/// The page's data, checked.
+fn page_struct<'a>(animation: &Animation<'a>) -> Result<PageData<'a>, AnimateError> {
     let models = animation.models;
     if models.is_empty() || models.len() > 2 {
         return Err(AnimateError::ModelCount(models.len()));
@@ -190,25 +295,27 @@ pub fn page_data(animation: &Animation<'_>) -> Result<Value, AnimateError> {
     for m in models {
         check_model(m, handles, animation.dragon.board_count())?;
     }
-    let q = |v: f64| (v * SCALE).round() as i64;
-    let model_values: Vec<Value> = models
+    let model_data: Vec<ModelData<'a>> = models
         .iter()
         .map(|m| {
             let keep = subsample(m.frames.len(), animation.max_frames.max(2));
             let frames: Vec<&ChainState> = keep.iter().map(|&i| &m.frames[i]).collect();
-            json!({
-                "label": m.label,
-                "t": frames.iter().map(|f| f.t).collect::<Vec<_>>(),
-                "xy": frames
-                    .iter()
-                    .map(|f| f.position.iter().flat_map(|p| [q(p.x), q(p.y)]).collect::<Vec<_>>())
-                    .collect::<Vec<_>>(),
-                "v": frames
-                    .iter()
-                    .map(|f| f.speed.iter().map(|&v| if v.is_finite() { q(v) } else { 0 }).collect::<Vec<_>>())
-                    .collect::<Vec<_>>(),
-                "contact": m.contact.map(|c| json!({"t": c.time, "boards": [c.boards.0, c.boards.1]})),
-            })
+            ModelData {
+                contact: m.contact.map(|c| ContactData {
+                    boards: [c.boards.0, c.boards.1],
+                    t: c.time,
+                }),
+                label: m.label,
+                t: frames.iter().map(|f| f.t).collect(),
+                v: Frames {
+                    frames: frames.clone(),
+                    positions: false,
+                },
+                xy: Frames {
+                    frames,
+                    positions: true,
+                },
+            }
         })
         .collect();
     let path: Vec<i64> = animation
@@ -216,17 +323,17 @@ pub fn page_data(animation: &Animation<'_>) -> Result<Value, AnimateError> {
         .map(|p| path_points(p, models))
         .unwrap_or_default()
         .into_iter()
-        .flat_map(|(x, y)| [q(x), q(y)])
+        .flat_map(|(x, y)| [quantised(x), quantised(y)])
         .collect();
     let boards = animation.dragon.boards();
-    Ok(json!({
-        "title": animation.title,
-        "scale": SCALE,
-        "length": boards.iter().map(|b| b.length).collect::<Vec<_>>(),
-        "width": boards.iter().map(|b| b.width).collect::<Vec<_>>(),
-        "path": path,
-        "models": model_values,
-    }))
+    Ok(PageData {
+        length: boards.iter().map(|b| b.length).collect(),
+        models: model_data,
+        path,
+        scale: SCALE,
+        title: animation.title,
+        width: boards.iter().map(|b| b.width).collect(),
+    })
 }
 
 fn check_model(m: &AnimationModel<'_>, handles: usize, boards: usize) -> Result<(), AnimateError> {
@@ -302,6 +409,7 @@ fn html_escape(s: &str) -> String {
 mod tests {
     use super::super::plot::test_support::{small_dragon, straight_state};
     use super::*;
+    use serde_json::json;
 
     #[test]
     fn subsampling_keeps_the_ends_and_the_limit() {
@@ -351,6 +459,51 @@ mod tests {
         assert_eq!(data["models"][0]["xy"][0][0], 0);
         assert_eq!(data["models"][0]["xy"][9][0], 290_000, "29 m in 0.1 mm");
         assert_eq!(data["models"][0]["contact"]["boards"], json!([0, 4]));
+    }
+
+    #[test]
+    fn the_page_written_straight_is_the_page_of_its_json_value() {
+        let dragon = small_dragon(6);
+        let frames: Vec<ChainState> = (0..30)
+            .map(|i| straight_state(&dragon, 0.37 * i as f64, -1.5 + 0.123_456_789 * i as f64))
+            .collect();
+        let path = crate::path::Spiral::new(0.55, crate::path::SpiralDirection::Inward, 0.0, false);
+        for contact in [
+            None,
+            Some(AnimationContact {
+                time: 3.25,
+                boards: (1, 3),
+            }),
+        ] {
+            let models = [
+                AnimationModel {
+                    label: "analytic </script>",
+                    frames: &frames,
+                    contact,
+                },
+                AnimationModel {
+                    label: "engine",
+                    frames: &frames[..17],
+                    contact: None,
+                },
+            ];
+            let anim = Animation {
+                path: Some(&path),
+                max_frames: 12,
+                ..Animation::new("a </b> & __DATA__", &dragon, &models)
+            };
+            let value = page_data(&anim).unwrap();
+            assert!(
+                value["path"].as_array().is_some_and(|p| p.len() > 10),
+                "a path is drawn"
+            );
+            // The page as it was made from the value tree.
+            let json = serde_json::to_string(&value).unwrap().replace("</", "<\\/");
+            let expected = PAGE
+                .replace("__TITLE__", &html_escape(anim.title))
+                .replace("__DATA__", &json);
+            assert_eq!(animation_html(&anim).unwrap(), expected);
+        }
     }
 
     #[test]
