@@ -130,12 +130,15 @@ pub type ReportFolder = (String, Vec<(String, Vec<u8>)>);
 /// all temporary folders first, then the swaps (see the module doc).
 /// Returns the folders in order.
 pub fn write_reports(out: &Path, reports: &[ReportFolder]) -> Result<Vec<PathBuf>, OutputError> {
-    let folders: Vec<(&str, &[(String, Vec<u8>)])> = reports.iter().map(|(n, f)| (n.as_str(), f.as_slice())).collect();
+    let folders: Vec<Folder<'_>> = reports.iter().map(|(n, f)| (n.as_str(), f.as_slice())).collect();
     write_folders(out, &folders)
 }
 
-/// [`write_reports`] of borrowed folders: (name, files).
-fn write_folders(out: &Path, reports: &[(&str, &[(String, Vec<u8>)])]) -> Result<Vec<PathBuf>, OutputError> {
+/// A report folder borrowed: its name and its files as (name, bytes).
+type Folder<'a> = (&'a str, &'a [(String, Vec<u8>)]);
+
+/// [`write_reports`] of borrowed folders.
+fn write_folders(out: &Path, reports: &[Folder<'_>]) -> Result<Vec<PathBuf>, OutputError> {
     for (i, &(name, files)) in reports.iter().enumerate() {
         check_name(name)?;
         if reports[..i].iter().any(|&(n, _)| n == name) {
