@@ -158,10 +158,11 @@ pub enum AnimateError {
 
 /// The animation page as HTML text.
 ///
-/// The data is written straight from the frames into the page (no JSON
-/// value tree: for question 1 that tree was 200,000 numbers and about
-/// 30 MB of fresh memory for a 1.4 MB page); its bytes are those of
-/// `serde_json::to_string(&page_data(animation))`, which a test checks.
+/// The data is written straight from the frames into the page: no JSON
+/// value tree (for question 1, 200,000 `Value`s of 32 bytes and a list
+/// per frame), no string grown by doubling, no two more copies of the
+/// 1.4 MB page to escape `</` and fill the template. Its bytes are those
+/// of `serde_json::to_string(&page_data(animation))`, which a test checks.
 pub fn animation_html(animation: &Animation<'_>) -> Result<String, AnimateError> {
     let data = page_struct(animation)?;
     let mut json = Vec::with_capacity(data.size_hint());
