@@ -10,6 +10,18 @@ use benchdragon::run::{run_analytic, run_engine};
 use benchdragon::scene::{load_scene, Study};
 use std::time::Instant;
 
+/// User plus system CPU time of this process so far (s), from
+/// `/proc/self/stat` (Linux; 100 clock ticks per second assumed), so that
+/// the engine's CPU can be told from the analytic model's.
+fn process_cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    let after_name = &stat[stat.rfind(')')? + 2..];
+    let fields: Vec<&str> = after_name.split_whitespace().collect();
+    let utime: f64 = fields.get(11)?.parse().ok()?;
+    let stime: f64 = fields.get(12)?.parse().ok()?;
+    Some((utime + stime) / 100.0)
+}
+
 fn env_f(k: &str) -> Option<f64> {
     std::env::var(k).ok().and_then(|s| s.parse().ok())
 }
@@ -45,6 +57,9 @@ fn probe() {
     if let Some(v) = env_f("PROBE_MAXPGS") {
         scene.engine.max_pgs_iterations = v as usize;
     }
+    if let Some(v) = env_f("PROBE_CHUNK") {
+        scene.engine.chunk_boards = v as usize;
+    }
     if let Some(v) = env_f("PROBE_TARGET") {
         scene.engine.residual_target = v;
     }
@@ -52,7 +67,9 @@ fn probe() {
     scene.engine.path_tolerance = env_f("PROBE_PTOL").unwrap_or(f64::INFINITY);
     let analytic = run_analytic(&scene).expect("analytic");
     let start = Instant::now();
+    let cpu0 = process_cpu_seconds();
     let (engine, fig) = run_engine(&scene).expect("engine");
+    let cpu = process_cpu_seconds().zip(cpu0).map(|(b, a)| b - a);
     let wall = start.elapsed().as_secs_f64();
     let c = compare_states(&analytic.states, &engine.states);
     println!("{:?}", fig.sweeps);
@@ -67,9 +84,9 @@ fn probe() {
         .max_by(|a, b| a.speed_error.abs().total_cmp(&b.speed_error.abs()))
         .copied();
     println!(
-        "{name} {t0}..{t1} {:?}: pos {:.3e} m at {:?}; speed {:.3e} m/s at {:?}; joint {:.2e} path {:.2e}; {wall:.2} s wall",
+        "{name} {t0}..{t1} {:?}: pos {:.3e} m at {:?}; speed {:.3e} m/s at {:?}; joint {:.2e} path {:.2e}; {wall:.2} s wall, {:.2} s CPU",
         scene.engine, c.max_position_error, worst.map(|r| (r.t, r.handle)), c.max_speed_error,
-        worst_v.map(|r| (r.t, r.handle)), fig.max_joint_error, fig.max_path_error
+        worst_v.map(|r| (r.t, r.handle)), fig.max_joint_error, fig.max_path_error, cpu.unwrap_or(f64::NAN)
     );
     if let Some(td) = env_f("PROBE_DUMP_T") {
         for r in c.rows.iter().filter(|r| (r.t - td).abs() < 1e-9) {

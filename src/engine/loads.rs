@@ -94,6 +94,11 @@ use std::collections::VecDeque;
 const ONE_SUBSTEP: &str = "must be 1 to read the carriers' forces: rapier keeps only the last substep's joint \
                            impulses, which with more substeps are not the force the step applied";
 
+/// The reason [`EngineModel::run_with_loads`] gives for multibody chunks.
+const ONE_BOARD_CHUNKS: &str = "must be 1 to read the carriers' forces: the force reading and its ringing window \
+                                were measured on the all-impulse chain only (the window's period counts impulse \
+                                hinges, see `chunks.rs`)";
+
 impl EngineModel<'_> {
     /// The force on the board at handle `i` ≥ 1 from its pin-slot joint
     /// over the last step (N): −λ_y e_y / Δt, with λ_y rapier's stored
@@ -188,6 +193,14 @@ impl EngineModel<'_> {
                 field: "substeps",
                 value: substeps as f64,
                 reason: ONE_SUBSTEP,
+            });
+        }
+        let chunk_boards = self.settings().chunk_boards;
+        if chunk_boards != 1 {
+            return Err(EngineError::InvalidSetting {
+                field: "chunk_boards",
+                value: chunk_boards as f64,
+                reason: ONE_BOARD_CHUNKS,
             });
         }
         let h = if half_width.is_finite() {

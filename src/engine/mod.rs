@@ -7,6 +7,7 @@
 //! types; `convert.rs` holds the one boundary between them and nalgebra.
 
 mod adaptive;
+mod chunks;
 mod contacts;
 mod convert;
 mod drive;

@@ -169,6 +169,7 @@ impl<'a> EngineModel<'a> {
         self.cw.world.integration_parameters.num_internal_pgs_iterations = self.sweeps.level();
         self.momentum_before = self.cw.momentum();
         self.cw.world.step_with_events(&(), events);
+        self.cw.after_step();
         self.t = t_end;
         self.steps += 1;
         let fig = health::check(

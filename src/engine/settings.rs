@@ -74,6 +74,12 @@ pub struct EngineSettings {
     pub joint_tolerance: Meter,
     /// Largest allowed distance of any handle from the path (m) (default: `1e-3`).
     pub path_tolerance: Meter,
+    /// Boards per multibody chunk (default: `1`, every hinge an impulse
+    /// joint). Above 1, the hinges inside each run of `chunk_boards` boards
+    /// are rapier multibody joints (reduced coordinates, exact by
+    /// construction) and only the hinges between chunks and at the head are
+    /// impulse joints (see `chunks.rs`).
+    pub chunk_boards: usize,
 }
 
 impl Default for EngineSettings {
@@ -98,6 +104,7 @@ impl EngineSettings {
             residual_target: 1e-6,
             joint_tolerance: 1e-3,
             path_tolerance: 1e-3,
+            chunk_boards: 1,
         }
     }
 
@@ -143,6 +150,18 @@ impl EngineSettings {
         if self.path_tolerance.is_nan() || self.path_tolerance <= 0.0 {
             return bad("path_tolerance", self.path_tolerance, "must be > 0 (may be infinite)");
         }
+        if self.chunk_boards == 0 || self.chunk_boards > MAX_CHUNK_BOARDS {
+            return bad(
+                "chunk_boards",
+                self.chunk_boards as f64,
+                "must be in 1..=1000 (boards per multibody chunk)",
+            );
+        }
         Ok(())
     }
 }
+
+/// Most boards per multibody chunk: each chunk's mass matrix is dense, of
+/// size (k + 2)², factorised every substep, so a chunk of 1000 boards would
+/// cost seconds per step.
+const MAX_CHUNK_BOARDS: usize = 1000;

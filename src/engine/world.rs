@@ -1,12 +1,13 @@
 //! The rapier world of one dragon: a dynamic body with a cuboid collider per
 //! board, revolute joints at the shared handles (no contacts between
-//! neighbours), a kinematic body carrying the head's front handle, and a
+//! neighbours; impulse joints, or multibody chunks, see `chunks.rs`), a kinematic body carrying the head's front handle, and a
 //! fixed ground body that the path joints of `drive.rs` hang from.
 //!
 //! Board frame: the local x axis points from the rear hole to the front
 //! hole, the origin is midway between them, so the front hole is at
 //! (+L_k/2, 0) and the rear hole at (−L_k/2, 0), L_k the handle spacing.
 
+use super::chunks::{join_boards, sync_link_velocities, BoardMotion};
 use super::convert::{point_from_rapier, to_rapier, vec_from_rapier, vec_to_rapier};
 use super::EngineSettings;
 use crate::chain::ChainState;
@@ -29,6 +30,8 @@ pub(crate) struct ChainWorld {
     pub colliders: Vec<ColliderHandle>,
     /// Half the handle spacing L_k/2 of each board (m).
     pub half_spacing: Vec<f64>,
+    /// The root board of every multibody chunk (empty without chunks).
+    chunk_roots: Vec<RigidBodyHandle>,
 }
 
 /// Velocity (m/s) of a handle from its state: speed along the path tangent.
@@ -62,6 +65,9 @@ impl ChainWorld {
         let mut boards = Vec::with_capacity(n);
         let mut colliders = Vec::with_capacity(n);
         let mut half_spacing = Vec::with_capacity(n);
+        let mut angle = Vec::with_capacity(n);
+        let mut linvel = Vec::with_capacity(n);
+        let mut angvel = Vec::with_capacity(n);
         for (k, spec) in dragon.boards().iter().enumerate() {
             let (front, rear) = (state.position[k], state.position[k + 1]);
             let (v_front, v_rear) = (handle_velocity(state, k), handle_velocity(state, k + 1));
@@ -96,20 +102,17 @@ impl ChainWorld {
             boards.push(b);
             colliders.push(c);
             half_spacing.push(0.5 * spec.spacing());
+            angle.push(d.y.atan2(d.x));
+            linvel.push(vec_to_rapier((v_front + v_rear) * 0.5));
+            angvel.push(omega);
         }
 
-        let hinge_head = RevoluteJointBuilder::new()
-            .local_anchor1(Vector::ZERO)
-            .local_anchor2(Vector::new(half_spacing[0], 0.0))
-            .contacts_enabled(false);
-        world.impulse_joints.insert(head, boards[0], hinge_head, true);
-        for k in 0..n.saturating_sub(1) {
-            let hinge = RevoluteJointBuilder::new()
-                .local_anchor1(Vector::new(-half_spacing[k], 0.0))
-                .local_anchor2(Vector::new(half_spacing[k + 1], 0.0))
-                .contacts_enabled(false);
-            world.impulse_joints.insert(boards[k], boards[k + 1], hinge, true);
-        }
+        let motion = BoardMotion {
+            angle: &angle,
+            linvel: &linvel,
+            angvel: &angvel,
+        };
+        let chunk_roots = join_boards(&mut world, head, &boards, &half_spacing, &motion, settings.chunk_boards);
         Self {
             world,
             ground,
@@ -117,6 +120,15 @@ impl ChainWorld {
             boards,
             colliders,
             half_spacing,
+            chunk_roots,
+        }
+    }
+
+    /// Brings the multibody links' body velocities up to the end of the
+    /// step just taken (see `chunks.rs`); nothing without chunks.
+    pub fn after_step(&mut self) {
+        if !self.chunk_roots.is_empty() {
+            sync_link_velocities(&mut self.world, &self.chunk_roots);
         }
     }
 

@@ -67,6 +67,9 @@ pub struct EngineConfig {
     /// Largest allowed distance of a handle from the path before the run stops (m).
     #[serde(default)]
     pub path_tolerance: Option<f64>,
+    /// Boards per rapier multibody chunk (1 = every hinge an impulse joint).
+    #[serde(default)]
+    pub chunk_boards: Option<usize>,
 }
 
 /// The dragon's boards.

@@ -26,6 +26,9 @@ impl Checker<'_> {
         if let Some(v) = e.path_tolerance {
             s.path_tolerance = v;
         }
+        if let Some(v) = e.chunk_boards {
+            s.chunk_boards = v;
+        }
         s.validate().map_err(|err| match &err {
             crate::engine::EngineError::InvalidSetting { field, .. } => self.err(&format!("engine.{field}"), &err),
             _ => self.err("engine", &err),
