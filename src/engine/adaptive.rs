@@ -199,6 +199,86 @@
 //! doubles), which the unconverged rows (springs without
 //! damping) do not let die out.
 //!
+//! # Multibody chunks: the last lead of issue 11, measured and not made the default (15 December 2026)
+//!
+//! The chain cut into runs of k boards, each run one rapier multibody
+//! (internal hinges multibody revolute joints, reduced coordinates, exact by
+//! construction), the runs joined to each other and to the head by impulse
+//! revolute joints, every slot still an impulse pin-slot joint
+//! (`chunks.rs`, the setting `chunk_boards`). The hope: Gauss–Seidel then
+//! crosses N/k impulse hinges instead of N, so the lengthwise mode would
+//! converge about (N/k)² times faster, while each multibody's dense mass
+//! matrix stays (k + 2)² small. Measured with `tests/engine_probe.rs`
+//! (`PROBE_CHUNK`) at 120 Hz × 4 substeps; "control" is the default error
+//! control (1–32 sweeps), "fixed n" n sweeps per substep; CPU is the engine
+//! run's alone (from `/proc/self/stat`), measured with two to four other
+//! builds on the two cores (load average 3–8):
+//!
+//! | scene, span | sweeps | k = 1 (today) | k = 2 | k = 4 | k = 8 | k = 16 |
+//! |---|---|---|---|---|---|---|
+//! | question 4, −3–16 s: position (m) / speed (m/s) / CPU (s) | control | 2.71e-3 / 0.137 / 1.22 | 3.16e-3 / 0.039 / 2.98 | 1.11e-3 / 0.058 / 3.09 | 1.03e-3 / 0.013 / 3.54 | 8.25e-4 / 0.011 / 5.19 |
+//! | the same | fixed 1 | 8.61e-2 / 0.51 / 0.36 | 1.92e-1 / 0.93 / 1.75 | 6.91e-2 / 0.27 / 1.87 | 4.02e-2 / 0.35 / 2.44 | 2.51e-2 / 0.088 / 3.85 |
+//! | the same | fixed 8 | 3.64e-2 / 0.40 / 0.65 | 1.20e-2 / 0.18 / 2.05 | 4.27e-3 / 0.11 / 2.19 | 3.55e-3 / 0.073 / 2.71 | 3.23e-3 / 0.020 / 4.10 |
+//! | serpentine, 0–30 s | control | 2.51e-4 / 4.4e-3 / 3.71 | 7.66e-5 / 1.5e-3 / 4.56 | 3.38e-5 / 7.0e-4 / 5.25 | 2.66e-5 / 8.6e-4 / 5.70 | 2.45e-5 / 9.7e-4 / 8.52 |
+//! | the same | fixed 1 | 1.43e-2 / 4.3e-2 / 0.72 | 1.84e-3 / 6.7e-3 / 2.52 | 4.86e-4 / 3.4e-3 / 2.90 | 2.67e-4 / 3.0e-3 / 4.13 | 1.34e-4 / 2.5e-3 / 6.36 |
+//! | the same | fixed 8 | 6.84e-4 / 7.4e-3 / 1.57 | 2.60e-4 / 2.8e-3 / 3.02 | 8.27e-5 / 8.4e-4 / 3.46 | 4.71e-5 / 8.4e-4 / 4.36 | 3.62e-5 / 9.3e-4 / 6.51 |
+//! | question 1, 0–30 s | control | 8.23e-7 / 1.0e-4 / 0.51 | 4.06e-6 / 1.8e-4 / 2.58 | 1.24e-5 / 2.8e-4 / 2.82 | 2.61e-5 / 1.1e-3 / 5.90 | 2.59e-5 / 1.3e-3 / 8.11 |
+//!
+//! Question 5 from the engine (`scenes/q5_speed_limit.ron`, the whole
+//! passage, control on; analytic 1.2462664 m/s; CPU of the whole run):
+//! 1.19622 m/s at k = 1 (0.050 off, the peak ratio 1.672 at the tail,
+//! 27.8 s), 1.23848 m/s at k = 4 (7.8e-3 off, peak at handle 4, 74.2 s) and
+//! 1.24084 m/s at k = 16 (5.4e-3 off, peak at handle 6, 119.5 s): chunks
+//! take the tail's ringing out of the peak, but not to the 1e-3 m/s goal.
+//!
+//! With the whole chain one multibody (k = 223) one step took 280 ms (33.6 s
+//! wall for question 1's first second, as `ENGINE.md` found) and even there
+//! the error was 2.4e-5 m after 1 s (k = 56: 2.4e-5 m, 2.7 s wall).
+//!
+//! What the table shows:
+//! - **Chunks do shorten the slow mode.** At a fixed sweep count the
+//!   serpentine's error falls steadily with k (one sweep: 1.43e-2 m at k = 1
+//!   to 1.34e-4 m at k = 16, a hundredfold), and question 4's speed error
+//!   falls twelvefold under the control (0.137 → 0.011 m/s at k = 16).
+//! - **But the rows that are left converge worse.** Each slot row on a
+//!   multibody link acts on the whole chunk through its dense inverse mass
+//!   matrix, so a chunk's k slot rows and its two end hinges are one
+//!   strongly coupled block that one Gauss–Seidel sweep solves only
+//!   roughly: the joint gaps and path distances after a step (the control's
+//!   residual) are *larger* with chunks (question 1 at one sweep: 5.0e-7 /
+//!   2.2e-7 m at k = 4 against 4.8e-7 / 3.1e-8 m; question 4 under the
+//!   control 2.35e-4 / 2.35e-4 m at k = 16 against 1.9e-4 / 1.4e-4 m), and
+//!   the end-of-step velocities carry it: on question 1 each chunk's handle
+//!   speeds rise along the chunk by about 7e-5 m/s per board (k = 4, t = 1 s)
+//!   while the speeds from the positions' change over the step do not, so
+//!   each chunk boundary's impulse hinge stretches a little every step and
+//!   question 1's tail drifts 1.2e-5 m off (k = 4) where the impulse chain
+//!   stays at 8.2e-7 m. At k ≥ 8 question 1's residual passes the control's
+//!   1e-6 m target, so it raises the sweeps on every step (3,599 of 3,600),
+//!   which on the smooth spiral makes it worse again (2.6e-5 m).
+//! - **And each step costs more.** A multibody link's rows are rapier's
+//!   generic joint constraints, solved serially without SIMD over the chunk's
+//!   (k + 2)-long Jacobians, and each multibody rebuilds and factorises its
+//!   mass matrix (with its Coriolis terms) every substep: at one sweep the
+//!   chunked chain costs 5–11× the impulse chain (question 4: 0.36 s at
+//!   k = 1, 1.75–3.85 s at k = 2–16).
+//!
+//! So no k reaches question 4's goal (best 8.3e-4 m at k = 16, for 4.3× the
+//! CPU; the goal is 1e-4 m within 1.5×), and every k makes question 1 worse
+//! than its 1e-6 m bound: the default stays `chunk_boards` = 1. The setting
+//! is kept, off by default, for the one thing it does buy: on a formation
+//! such as the serpentine it cuts the error sevenfold (k = 4: 2.5e-4 →
+//! 3.4e-5 m over 30 s) for 1.4× the CPU, and question 4's speed error
+//! twelvefold (k = 16), question 5's ninefold (k = 16). Loads studies refuse it (`loads.rs`): the force
+//! reading and its ringing window were measured on the all-impulse chain.
+//!
+//! Two rapier 0.36.1 defects had to be worked around before the layout ran
+//! at all (`chunks.rs`): a dynamic multibody root in 2D loses its angle in
+//! the first step (its free joint's angle coordinate is never set from the
+//! body), and the link bodies' velocities are left one substep old after a
+//! step (the staged solver writes multibody velocities into the multibody
+//! only).
+//!
 //! # The control
 //!
 //! Hence sweeps on demand. The residuals that show the unconverged rows are
