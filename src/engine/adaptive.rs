@@ -240,22 +240,34 @@
 //!   serpentine's error falls steadily with k (one sweep: 1.43e-2 m at k = 1
 //!   to 1.34e-4 m at k = 16, a hundredfold), and question 4's speed error
 //!   falls twelvefold under the control (0.137 → 0.011 m/s at k = 16).
-//! - **But the rows that are left converge worse.** Each slot row on a
-//!   multibody link acts on the whole chunk through its dense inverse mass
-//!   matrix, so a chunk's k slot rows and its two end hinges are one
-//!   strongly coupled block that one Gauss–Seidel sweep solves only
-//!   roughly: the joint gaps and path distances after a step (the control's
+//! - **But the rows that are left end each step further from closed.**
+//!   The joint gaps and path distances after a step (the control's
 //!   residual) are *larger* with chunks (question 1 at one sweep: 5.0e-7 /
 //!   2.2e-7 m at k = 4 against 4.8e-7 / 3.1e-8 m; question 4 under the
-//!   control 2.35e-4 / 2.35e-4 m at k = 16 against 1.9e-4 / 1.4e-4 m), and
-//!   the end-of-step velocities carry it: on question 1 each chunk's handle
-//!   speeds rise along the chunk by about 7e-5 m/s per board (k = 4, t = 1 s)
-//!   while the speeds from the positions' change over the step do not, so
-//!   each chunk boundary's impulse hinge stretches a little every step and
-//!   question 1's tail drifts 1.2e-5 m off (k = 4) where the impulse chain
-//!   stays at 8.2e-7 m. At k ≥ 8 question 1's residual passes the control's
-//!   1e-6 m target, so it raises the sweeps on every step (3,599 of 3,600),
-//!   which on the smooth spiral makes it worse again (2.6e-5 m).
+//!   control 2.35e-4 / 2.35e-4 m at k = 16 against 1.9e-4 / 1.4e-4 m). A
+//!   slot row on a multibody link acts on the whole chunk through its dense
+//!   inverse mass, so a chunk's slot rows and end hinges form one strongly
+//!   coupled block; that this is why is our reading, not a measurement.
+//! - **And the chunks carry an error of their own that sweeps do not
+//!   touch.** On question 1 each chunk's end-of-step handle speeds rise
+//!   along the chunk, by about 7.5e-5 m/s per board at 120 Hz (k = 4,
+//!   t = 1 s: 0.99999, 1.00007, 1.00015, 1.00022 m/s on handles 1–4, the
+//!   analytic speed 0.99997 on all four), while the speeds from the
+//!   positions' change over a step do not rise; each chunk boundary's
+//!   impulse hinge then stretches a little every step and the tail drifts
+//!   (1.2e-5 m after 1 s, where the impulse chain stays at 8.2e-7 m). The
+//!   rise is the same with 1, 8 or 64 sweeps per substep (the tail error
+//!   1.2e-5 / 3.2e-5 / 2.5e-5 m) and with 4 or 16 substeps, and it falls
+//!   with the step: 3.4e-5 and 1.4e-5 m/s per board at 240 and 480 Hz (tail
+//!   error 2.1e-6 and 7.1e-7 m after 1 s). So it is a per-step effect of the
+//!   chunked layout, not the solver's convergence. Its cause was not found:
+//!   the chain has no degree of freedom, so a converged solve should end
+//!   each step with the same velocities in both layouts; candidates are the
+//!   multibody's semi-implicit Coriolis term in its free motion (the rigid
+//!   bodies have none in 2D) and how rapier's generic rows treat a slot
+//!   re-anchored between steps. At k ≥ 8 question 1's residual passes the
+//!   control's 1e-6 m target, so the control raises the sweeps on every
+//!   step (3,599 of 3,600), which does not help (2.6e-5 m after 30 s).
 //! - **And each step costs more.** A multibody link's rows are rapier's
 //!   generic joint constraints, solved serially without SIMD over the chunk's
 //!   (k + 2)-long Jacobians, and each multibody rebuilds and factorises its
@@ -266,11 +278,12 @@
 //! So no k reaches question 4's goal (best 8.3e-4 m at k = 16, for 4.3× the
 //! CPU; the goal is 1e-4 m within 1.5×), and every k makes question 1 worse
 //! than its 1e-6 m bound: the default stays `chunk_boards` = 1. The setting
-//! is kept, off by default, for the one thing it does buy: on a formation
-//! such as the serpentine it cuts the error sevenfold (k = 4: 2.5e-4 →
-//! 3.4e-5 m over 30 s) for 1.4× the CPU, and question 4's speed error
-//! twelvefold (k = 16), question 5's ninefold (k = 16). Loads studies refuse it (`loads.rs`): the force
-//! reading and its ringing window were measured on the all-impulse chain.
+//! is kept, off by default, for what it does buy: on a formation such as
+//! the serpentine it cuts the error sevenfold (k = 4: 2.5e-4 → 3.4e-5 m
+//! over 30 s) for 1.4× the CPU, question 4's speed error twelvefold and
+//! question 5's ninefold (k = 16, for 4.3× the CPU). Loads studies refuse
+//! it (`loads.rs`): the force reading and its ringing window were measured
+//! on the all-impulse chain.
 //!
 //! Two rapier 0.36.1 defects had to be worked around before the layout ran
 //! at all (`chunks.rs`): a dynamic multibody root in 2D loses its angle in
