@@ -270,3 +270,84 @@ fn rapier_stored_joint_impulse_of_a_hanging_box() {
         }
     }
 }
+
+/// How accurately does rapier 0.36 integrate a free multibody? Four boards
+/// of the dragon's size (1.65 m between holes, 7.4 kg) in a straight line,
+/// spinning at 0.11 rad/s (the dragon's turning rate on question 1) about
+/// their common centre of mass, with no other force: the exact motion is a
+/// rigid rotation about the resting centre. Built once from impulse
+/// revolute joints and once as one multibody (`src/engine/chunks.rs`),
+/// stepped for 1 s at 120, 240 and 480 Hz × 4 substeps. Measured: the
+/// multibody keeps its shape to 1e-15 rad but the whole chain drifts
+/// 3.1e-5 / 1.6e-5 / 7.8e-6 m, the impulse chain 7.1e-7 / 3.2e-7 /
+/// 1.6e-7 m: rapier's multibody free motion is first order in the step and
+/// about 45 times less accurate than its rigid bodies'.
+#[test]
+#[ignore = "measurement"]
+fn rapier_free_multibody_spin_drifts_with_the_step() {
+    use rapier2d_f64::prelude::*;
+    let run = |multibody: bool, hz: f64| -> f64 {
+        let mut w = PhysicsWorld::new();
+        w.gravity = Vector::ZERO;
+        w.integration_parameters.dt = 1.0 / hz;
+        w.integration_parameters.num_solver_iterations = 4;
+        let (n, half, omega) = (4, 0.825, 0.11);
+        let (mass, inertia) = (7.4, 7.4 * 1.65 * 1.65 / 12.0);
+        let xs: Vec<f64> = (0..n).map(|k| -2.0 * half * k as f64).collect();
+        let cx = xs.iter().sum::<f64>() / n as f64;
+        let boards: Vec<_> = xs
+            .iter()
+            .map(|&x| {
+                w.insert_body(
+                    RigidBodyBuilder::dynamic()
+                        .translation(Vector::new(x, 0.0))
+                        .linvel(Vector::new(0.0, omega * (x - cx)))
+                        .angvel(omega)
+                        .additional_mass_properties(MassProperties::new(Vector::ZERO, mass, inertia))
+                        .can_sleep(false),
+                )
+            })
+            .collect();
+        for k in 1..n {
+            let hinge = RevoluteJointBuilder::new()
+                .local_anchor1(Vector::new(-half, 0.0))
+                .local_anchor2(Vector::new(half, 0.0))
+                .contacts_enabled(false);
+            if multibody {
+                w.multibody_joints
+                    .insert(boards[k - 1], boards[k], hinge, true)
+                    .expect("joint");
+            } else {
+                w.impulse_joints.insert(boards[k - 1], boards[k], hinge, true);
+            }
+        }
+        if multibody {
+            let link = *w.multibody_joints.rigid_body_link(boards[0]).expect("root");
+            let mb = w.multibody_joints.get_multibody_mut(link.multibody).expect("multibody");
+            mb.damping_mut().fill(0.0);
+            let mut v = mb.generalized_velocity_mut();
+            v[1] = omega * (xs[0] - cx);
+            v[2] = omega;
+        }
+        let steps = hz as usize;
+        for _ in 0..steps {
+            w.step();
+        }
+        let a = omega * steps as f64 / hz;
+        xs.iter()
+            .zip(&boards)
+            .map(|(&x, &b)| {
+                let exact = Vector::new(cx + (x - cx) * a.cos(), (x - cx) * a.sin());
+                (w.bodies[b].translation() - exact).length()
+            })
+            .fold(0.0, f64::max)
+    };
+    for hz in [120.0, 240.0, 480.0] {
+        let (impulse, multibody) = (run(false, hz), run(true, hz));
+        println!("{hz} Hz: impulse chain {impulse:.3e} m, multibody {multibody:.3e} m after 1 s");
+        assert!(
+            multibody > 10.0 * impulse,
+            "the multibody drift is gone: {multibody:e} m"
+        );
+    }
+}

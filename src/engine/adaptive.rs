@@ -260,12 +260,18 @@
 //!   1.2e-5 / 3.2e-5 / 2.5e-5 m) and with 4 or 16 substeps, and it falls
 //!   with the step: 3.4e-5 and 1.4e-5 m/s per board at 240 and 480 Hz (tail
 //!   error 2.1e-6 and 7.1e-7 m after 1 s). So it is a per-step effect of the
-//!   chunked layout, not the solver's convergence. Its cause was not found:
-//!   the chain has no degree of freedom, so a converged solve should end
-//!   each step with the same velocities in both layouts; candidates are the
-//!   multibody's semi-implicit Coriolis term in its free motion (the rigid
-//!   bodies have none in 2D) and how rapier's generic rows treat a slot
-//!   re-anchored between steps. At k ≥ 8 question 1's residual passes the
+//!   chunked layout, not the solver's convergence. What scales the same
+//!   way is rapier's integration of a free multibody: four of the dragon's
+//!   boards spinning at 0.11 rad/s about their centre of mass with no other
+//!   force (`tests/engine_probe.rs`, `rapier_free_multibody_spin_drifts_with_the_step`)
+//!   keep their shape as a multibody to 1e-15 rad, but the chain drifts
+//!   3.1e-5 / 1.6e-5 / 7.8e-6 m in 1 s at 120 / 240 / 480 Hz × 4 substeps,
+//!   where the same boards joined by impulse joints drift 7.1e-7 / 3.2e-7 /
+//!   1.6e-7 m: the multibody's free motion (its Coriolis and centripetal
+//!   terms, which rapier takes semi-implicitly; the rigid bodies have none
+//!   in 2D) is first order in the step and about 45 times less accurate.
+//!   We take that to be the cause of the speed rise (not proven: the
+//!   dragon's slots change the motion the chunks would drift in). At k ≥ 8 question 1's residual passes the
 //!   control's 1e-6 m target, so the control raises the sweeps on every
 //!   step (3,599 of 3,600), which does not help (2.6e-5 m after 30 s).
 //! - **And each step costs more.** A multibody link's rows are rapier's
