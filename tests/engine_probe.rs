@@ -60,6 +60,9 @@ fn probe() {
     if let Some(v) = env_f("PROBE_CHUNK") {
         scene.engine.chunk_boards = v as usize;
     }
+    if let Some(v) = env_f("PROBE_GRADE") {
+        scene.engine.mass_grading = v;
+    }
     if let Some(v) = env_f("PROBE_TARGET") {
         scene.engine.residual_target = v;
     }

@@ -99,6 +99,10 @@ const ONE_BOARD_CHUNKS: &str = "must be 1 to read the carriers' forces: the forc
                                 were measured on the all-impulse chain only (the window's period counts impulse \
                                 hinges, see `chunks.rs`)";
 
+/// The reason [`EngineModel::run_with_loads`] gives for graded masses.
+const REAL_MASSES: &str = "must be 1 to read the carriers' forces: the joint impulses the forces are read from \
+                           depend on the board masses, so they are the real forces only with the real masses";
+
 impl EngineModel<'_> {
     /// The force on the board at handle `i` ≥ 1 from its pin-slot joint
     /// over the last step (N): −λ_y e_y / Δt, with λ_y rapier's stored
@@ -201,6 +205,14 @@ impl EngineModel<'_> {
                 field: "chunk_boards",
                 value: chunk_boards as f64,
                 reason: ONE_BOARD_CHUNKS,
+            });
+        }
+        let mass_grading = self.settings().mass_grading;
+        if mass_grading != 1.0 {
+            return Err(EngineError::InvalidSetting {
+                field: "mass_grading",
+                value: mass_grading,
+                reason: REAL_MASSES,
             });
         }
         let h = if half_width.is_finite() {

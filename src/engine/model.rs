@@ -84,7 +84,7 @@ impl<'a> EngineModel<'a> {
         settings: EngineSettings,
         initial: &ChainState,
     ) -> Result<Self, EngineError> {
-        settings.validate()?;
+        settings.validate_for_boards(dragon.board_count())?;
         let n = dragon.handle_count();
         let lens = [
             initial.q.len(),

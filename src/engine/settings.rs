@@ -80,6 +80,14 @@ pub struct EngineSettings {
     /// construction) and only the hinges between chunks and at the head are
     /// impulse joints (see `chunks.rs`).
     pub chunk_boards: usize,
+    /// Per-board mass ratio r of the solver's board masses (default: `1`,
+    /// the boards' real masses): board k gets its real mass and inertia
+    /// times r^(−k), so each board is r times heavier than the one behind
+    /// it. The chain has no degree of freedom left, so this changes only
+    /// the solver's conditioning, not the motion (see `adaptive.rs`); the
+    /// loads studies refuse r ≠ 1 (their forces come from joint impulses,
+    /// which depend on the masses).
+    pub mass_grading: f64,
 }
 
 impl Default for EngineSettings {
@@ -105,6 +113,7 @@ impl EngineSettings {
             joint_tolerance: 1e-3,
             path_tolerance: 1e-3,
             chunk_boards: 1,
+            mass_grading: 1.0,
         }
     }
 
@@ -157,9 +166,48 @@ impl EngineSettings {
                 "must be in 1..=1000 (boards per multibody chunk)",
             );
         }
+        if !(self.mass_grading.is_finite() && self.mass_grading >= 1.0) {
+            return bad(
+                "mass_grading",
+                self.mass_grading,
+                "must be finite and >= 1 (per-board mass ratio)",
+            );
+        }
         Ok(())
     }
+
+    /// Checks that the graded masses of `boards` boards stay normal f64
+    /// numbers: the tail board's factor r^(−(boards − 1)) must be at least
+    /// [`MIN_MASS_FACTOR`].
+    pub fn validate_for_boards(&self, boards: usize) -> Result<(), super::EngineError> {
+        self.validate()?;
+        let exponent = boards.saturating_sub(1) as f64;
+        if exponent * self.mass_grading.ln() > -MIN_MASS_FACTOR.ln() {
+            return Err(super::EngineError::InvalidSetting {
+                field: "mass_grading",
+                value: self.mass_grading,
+                reason: "is too large for this dragon: the tail board's mass factor r^-(boards-1) would fall \
+                         below 1e-100",
+            });
+        }
+        Ok(())
+    }
+
+    /// Solver mass factor r^(−k) of board `k` (1 for board 0).
+    pub fn mass_factor(&self, k: usize) -> f64 {
+        if self.mass_grading == 1.0 {
+            1.0
+        } else {
+            self.mass_grading.powf(-(k as f64))
+        }
+    }
 }
+
+/// Smallest solver mass factor [`EngineSettings::validate_for_boards`]
+/// allows: well inside f64's normal range (1e-308), so that inverse masses
+/// (up to 1e100 × the real one) and their products and squares in the
+/// solver stay finite (r = 2 on 223 boards gives 1.5e-67).
+pub const MIN_MASS_FACTOR: f64 = 1e-100;
 
 /// Most boards per multibody chunk: each chunk's mass matrix is dense, of
 /// size (k + 2)², factorised every substep, so a chunk of 1000 boards would

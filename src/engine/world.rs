@@ -78,7 +78,9 @@ impl ChainWorld {
             // The dragon's mass model (`BoardSpec::mass`, `inertia`); until
             // the loads were read from the joints the engine used a fixed
             // 18 kg/m², which only the solver's conditioning felt.
-            let (mass, inertia) = (spec.mass(), spec.inertia());
+            // Graded by `mass_grading` (1 = real): the conditioning only.
+            let factor = settings.mass_factor(k);
+            let (mass, inertia) = (spec.mass() * factor, spec.inertia() * factor);
             let body = RigidBodyBuilder::dynamic()
                 // Mass set on the body, not from the collider, so that turning
                 // collision detection on and off leaves the dynamics unchanged.

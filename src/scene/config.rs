@@ -70,6 +70,10 @@ pub struct EngineConfig {
     /// Boards per rapier multibody chunk (1 = every hinge an impulse joint).
     #[serde(default)]
     pub chunk_boards: Option<usize>,
+    /// Per-board solver mass ratio r (1 = real masses; board k weighs r^(−k)
+    /// of its real mass).
+    #[serde(default)]
+    pub mass_grading: Option<f64>,
 }
 
 /// The dragon's boards.

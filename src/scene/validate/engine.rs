@@ -6,7 +6,7 @@ use crate::scene::checked::SceneError;
 use crate::scene::config::{EngineConfig, EnginePreset};
 
 impl Checker<'_> {
-    pub(super) fn engine(&self, e: &EngineConfig) -> Result<EngineSettings, SceneError> {
+    pub(super) fn engine(&self, e: &EngineConfig, boards: usize) -> Result<EngineSettings, SceneError> {
         let mut s = match e.preset {
             EnginePreset::Accurate => EngineSettings::accurate(),
             EnginePreset::Fast => EngineSettings::fast(),
@@ -29,7 +29,10 @@ impl Checker<'_> {
         if let Some(v) = e.chunk_boards {
             s.chunk_boards = v;
         }
-        s.validate().map_err(|err| match &err {
+        if let Some(v) = e.mass_grading {
+            s.mass_grading = v;
+        }
+        s.validate_for_boards(boards).map_err(|err| match &err {
             crate::engine::EngineError::InvalidSetting { field, .. } => self.err(&format!("engine.{field}"), &err),
             _ => self.err("engine", &err),
         })?;

@@ -110,6 +110,7 @@ impl Checker<'_> {
             self.profile_study(&study)?;
         }
         self.outputs(&c.outputs, times.len())?;
+        let engine = self.engine(&c.engine, dragon.board_count())?;
         let stem = FsPath::new(self.file)
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
@@ -129,7 +130,7 @@ impl Checker<'_> {
             t_end: end,
             study,
             outputs: c.outputs.clone(),
-            engine: self.engine(&c.engine)?,
+            engine,
             scurve,
             turn_field: turn_field(&c.path),
         })
