@@ -91,6 +91,8 @@
 //!
 //! It helps the serpentine and moves question 4 either way, so it is not a
 //! preset for every scene, and the tail boards at 2 % weigh 1 % of the head's.
+//! Grading the other way round and far more strongly (each board 5–100 %
+//! heavier than the one behind) is measured in its own section below.
 //!
 //! The forces fed forward from the chain's own motion close a loop through
 //! rapier's position correction (a closed gap shows as a velocity jump, i.e. as
@@ -297,6 +299,89 @@
 //! body), and the link bodies' velocities are left one substep old after a
 //! step (the staged solver writes multibody velocities into the multibody
 //! only).
+//!
+//! # Strongly graded solver masses: a one-way (shock-propagation) chain, measured and not made the default (15 December 2026)
+//!
+//! The chain has no degree of freedom left, so the board masses change only
+//! the solver's conditioning. With each board r times heavier than the one
+//! behind it (`mass_grading` = r: board k gets r^(−k) of its real mass and
+//! inertia, board 0 its real ones), a hinge's impulse moves mostly the
+//! lighter board behind it, the rows become nearly lower-triangular from the
+//! kinematic head and Gauss–Seidel nearly a forward substitution: in a
+//! scalar model of the hinge rows the Jacobi iteration's spectral radius
+//! falls from about 1 − O(1/N²) to 2√r / (1 + r) (0.9989 at r = 1.1, 0.980
+//! at 1.5, 0.943 at 2), the residual carried out through the tail instead of
+//! ringing (a reading of a scalar model, one row per hinge, not a
+//! measurement). The 1–2 % grading of the table above was far from that regime.
+//! Measured with `tests/engine_probe.rs` (`PROBE_GRADE`) at 120 Hz × 4
+//! substeps; "control" is the default error control (1–32 sweeps), "fixed
+//! n" n sweeps per substep; position / speed error against the analytic
+//! model (whole seconds), then the largest joint gap, and the engine's CPU
+//! (s, from `/proc/self/stat`) with three other helpers' builds on the two
+//! cores (load average 4–6):
+//!
+//! | scene, span | sweeps | r = 1 (today) | 1.05 | 1.1 | 1.2 | 1.5 | 2 |
+//! |---|---|---|---|---|---|---|---|
+//! | question 4, −3–16 s (m / m/s / gap m / CPU s) | control | 2.71e-3 / 0.137 / 1.9e-4 / 1.17 | 6.72e-3 / 0.223 / 2.0e-4 / 1.32 | 1.80e-2 / 0.200 / 8.4e-4 / 1.46 | 1.11e-2 / 0.627 / 2.6e-3 / 1.40 | 6.13e-2 / 20.8 / 1.6e-2 / 1.38 | 4.45e-2 / 30.4 / 4.3e-3 / 1.42 |
+//! | the same | fixed 1 | 8.61e-2 / 0.51 / 4.0e-3 / 0.36 | 0.222 / 4.1 / 1.6e-2 / 0.39 | 3.52 / 70 / 0.37 / 0.43 | 12.2 / 425 / 1.9 / 0.42 | 8.3 / 433 / 1.6 / 0.45 | 4.6 / 460 / 1.4 / 0.43 |
+//! | the same | fixed 4 | 9.34e-2 / 0.166 / 1.6e-3 / 0.46 | 5.20e-2 / 0.437 / 3.8e-3 / 0.47 | 0.589 / 11.5 / 6.7e-2 / 0.51 | 4.86 / 402 / 0.88 / 0.49 | 4.3 / 443 / 0.86 / 0.48 | 3.2 / 440 / 0.83 / 0.52 |
+//! | the same | fixed 8 | 3.64e-2 / 0.400 / 1.2e-3 / 0.59 | 1.81e-2 / 0.485 / 1.6e-3 / 0.59 | 3.33e-2 / 8.2 / 2.1e-2 / 0.61 | 0.454 / 149 / 0.59 / 0.59 | 3.1 / 438 / 0.63 / 0.59 | 1.75 / 410 / 0.61 / 0.71 |
+//! | serpentine, 0–30 s | control | 2.51e-4 / 4.4e-3 / 4.8e-6 / 3.73 | 4.00e-5 / 6.3e-4 / 5.8e-6 / 3.56 | **3.14e-5** / 8.3e-4 / 5.4e-5 / 3.91 | 2.97e-5 / 1.7e-3 / 6.0e-4 / 5.11 | 3.18e-3 / 1.0 / 9.7e-4 / 4.08 | 1.71e-3 / 0.89 / 6.9e-4 / 3.79 |
+//! | the same | fixed 1 | 1.43e-2 / 4.3e-2 / 2.1e-4 / 0.72 | 7.06e-3 / 6.3e-2 / 2.8e-4 / 0.86 | 6.69e-2 / 0.77 / 5.4e-3 / 0.76 | 3.75 / 250 / 0.96 / 0.59 | 5.3 / 399 / 1.4 / 0.58 | 3.3 / 399 / 1.2 / 0.56 |
+//! | the same | fixed 4 | 2.10e-3 / 9.4e-3 / 3.5e-5 / 1.12 | 4.47e-4 / 2.1e-2 / 5.9e-5 / 1.18 | 7.25e-3 / 6.0e-2 / 9.4e-4 / 1.58 | 7.92e-2 / 15.8 / 8.2e-2 / 1.51 | 1.95 / 343 / 0.71 / 0.99 | 1.06 / 399 / 0.67 / 1.04 |
+//! | the same | fixed 8 | 6.84e-4 / 7.4e-3 / 1.9e-5 / 1.50 | 1.28e-4 / 7.2e-3 / 2.5e-5 / 1.45 | 1.76e-4 / 4.2e-2 / 2.8e-4 / 2.02 | 2.32e-3 / 0.155 / 1.3e-2 / 2.82 | 1.29e-2 / 2.0 / 0.45 / 1.63 | 0.428 / 211 / 0.46 / 1.13 |
+//! | question 1, 0–30 s | control | **8.23e-7** / 1.0e-4 / 4.8e-7 / 0.54 | 9.62e-6 / 1.0e-4 / 7.1e-7 / 0.51 | 2.67e-5 / 2.3e-4 / 2.5e-5 / 2.06 | 2.68e-5 / 3.9e-4 / 1.1e-4 / 2.07 | 2.34e-3 / 0.93 / 1.3e-3 / 2.19 | |
+//! | the same | fixed 1 | 8.23e-7 / 1.0e-4 / 4.8e-7 / 0.53 | 9.62e-6 / 1.0e-4 / 7.1e-7 / 0.51 | 2.53e-4 / 5.9e-3 / 4.2e-5 / 0.54 | 7.85e-2 / 4.3 / 2.9e-2 / 0.52 | 4.17 / 422 / 1.5 / 0.55 | |
+//! | the same | fixed 4 | 2.96e-5 / 1.2e-4 / 5.0e-7 / 0.66 | 2.04e-5 / 1.0e-3 / 6.9e-6 / 0.67 | 1.99e-4 / 6.0e-3 / 2.3e-4 / 0.70 | 3.25e-4 / 5.9e-2 / 4.4e-2 / 0.67 | 8.03e-5 / 2.1e-2 / 0.92 / 0.69 | |
+//! | the same | fixed 8 | 4.18e-5 / 1.6e-4 / 5.5e-7 / 0.85 | 2.66e-5 / 1.4e-3 / 6.5e-6 / 0.86 | 2.41e-5 / 1.4e-4 / 1.6e-4 / 0.88 | 2.43e-5 / 1.6e-4 / 1.4e-2 / 0.89 | 2.58e-5 / 5.1e-4 / 0.58 / 0.86 | |
+//!
+//! (Speeds of 400–460 m/s are the light tail boards thrown about; at r ≥ 1.2
+//! with few sweeps the joint gaps reach 0.5–1.9 m, i.e. the tail comes
+//! apart, while the handle positions, read from the rear holes, can still
+//! look close. Question 1 at r = 2 was not run: r = 1.5 already fails.)
+//!
+//! More measurements (error control unless said):
+//! - **Given enough sweeps, grading does help question 4**: with the sweep
+//!   ceiling raised to 64 / 128 / 256, r = 1.1 gives 1.86e-4 / 1.38e-4 /
+//!   1.49e-4 m (CPU 2.3 / 4.3 / 8.4 s), r = 1.05 at 128 gives 1.85e-4 m,
+//!   r = 1.2 and 1.5 at 128 give 5.1e-4 and 3.8e-4 m, against 7.05e-4 m for
+//!   the real masses at 128 (above). So a forward substitution does appear,
+//!   but it needs some hundred sweeps per step to reach the tail (rapier's
+//!   red–black colouring crosses one or two hinges per sweep, and N = 222),
+//!   and it levels off at about 1.4e-4 m, above the 1e-4 m goal, at 3.5–7×
+//!   today's CPU. At 32 sweeps the tail is solved from a head whose impulses
+//!   have not reached it, and being light it takes the whole misfit as speed.
+//! - **Where question 4's error sits at r = 1.05** (sampled every 0.25 s):
+//!   below 1.5e-4 m (mostly 3–6e-5 m) until t = 9 s (the real masses: below
+//!   2.4e-4 m until 9.5 s),
+//!   then bursts at the tail: 5.9e-4 m at 9.25 s, 6.7e-3 m at 13.0 s but
+//!   9.6e-5 m at 13.25 s, 3.0e-3 m at 13.75 s. At t = 13 s the error is along
+//!   the path and rises from 1e-5 m at handle 60 to 6.7e-3 m at the tail,
+//!   where the tail speeds are 22 % high (1.234 m/s against 1.011): the light
+//!   rear third whips, and the bursts come and go within a quarter second.
+//!   At 240 Hz it gives 4.0e-4 m (the real masses 6.3e-4 m), CPU 2.3 s.
+//! - **Question 1 gets a noise floor at the tail** that sweeps do not remove:
+//!   r = 1.05 swings between 6e-7 and 1.2e-5 m at handles 222–223 from the
+//!   first second on; r = 1.1 ends at 2.67e-5 / 2.72e-5 / 2.41e-5 m with the
+//!   control at 32, 128 and fixed 8 sweeps, 2.97e-5 m at 240 Hz and 1.4e-3 m
+//!   with 16 substeps. Only r = 1.05 at 240 Hz is back to 7.9e-7 m (1.05 s
+//!   CPU, twice today's).
+//! - **The serpentine is the one scene it helps**: r = 1.1 with the control
+//!   gives 3.1e-5 m over 30 s (the real masses 2.5e-4), spread between mid
+//!   chain (handles 109–127) and the tail at 1.4–3.1e-5 m every second; its
+//!   cheaper forms keep some of that: 1.19e-4 m at 60 Hz (2.1 s CPU) and
+//!   7.4e-5 m with 2 substeps (2.3 s CPU), and the joint gap at r = 1.2 is
+//!   already 6e-4 m, close to the 1e-3 m tolerance.
+//!
+//! So no r meets the bar for a default (question 4 ≤ 1e-4 m over −3–16 s
+//! with question 1 ≤ 1e-6 m over 30 s, at today's CPU): at the default
+//! sweeps every r > 1 makes question 4 worse (2.5–23×) and question 1
+//! worse (12–2,800×); with 3.5–7× the CPU question 4 levels off at 1.4e-4 m
+//! while question 1 stays 30× over. The default stays `mass_grading` = 1;
+//! the setting is kept for formations like the serpentine (r = 1.1: eight
+//! times smaller error, same CPU). The loads studies refuse r ≠ 1
+//! (`loads.rs`): their forces are read from joint impulses, which scale
+//! with the masses.
 //!
 //! # The control
 //!
