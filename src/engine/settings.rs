@@ -178,7 +178,7 @@ impl EngineSettings {
 
     /// Checks that the graded masses of `boards` boards stay normal f64
     /// numbers: the tail board's factor r^(−(boards − 1)) must be at least
-    /// [`MIN_MASS_FACTOR`].
+    /// 1e-100 (`MIN_MASS_FACTOR`).
     pub fn validate_for_boards(&self, boards: usize) -> Result<(), super::EngineError> {
         self.validate()?;
         let exponent = boards.saturating_sub(1) as f64;
@@ -207,7 +207,7 @@ impl EngineSettings {
 /// allows: well inside f64's normal range (1e-308), so that inverse masses
 /// (up to 1e100 × the real one) and their products and squares in the
 /// solver stay finite (r = 2 on 223 boards gives 1.5e-67).
-pub const MIN_MASS_FACTOR: f64 = 1e-100;
+const MIN_MASS_FACTOR: f64 = 1e-100;
 
 /// Most boards per multibody chunk: each chunk's mass matrix is dense, of
 /// size (k + 2)², factorised every substep, so a chunk of 1000 boards would
