@@ -191,29 +191,15 @@ impl EngineModel<'_> {
         sample_times: &[Second],
         half_width: Second,
     ) -> Result<(Vec<ChainState>, Vec<CarrierLoads>), EngineError> {
-        let substeps = self.settings().substeps;
-        if substeps != 1 {
-            return Err(EngineError::InvalidSetting {
-                field: "substeps",
-                value: substeps as f64,
-                reason: ONE_SUBSTEP,
-            });
-        }
-        let chunk_boards = self.settings().chunk_boards;
-        if chunk_boards != 1 {
-            return Err(EngineError::InvalidSetting {
-                field: "chunk_boards",
-                value: chunk_boards as f64,
-                reason: ONE_BOARD_CHUNKS,
-            });
-        }
-        let mass_grading = self.settings().mass_grading;
-        if mass_grading != 1.0 {
-            return Err(EngineError::InvalidSetting {
-                field: "mass_grading",
-                value: mass_grading,
-                reason: REAL_MASSES,
-            });
+        // Every setting these readings need, with the value it must have (1).
+        let s = self.settings();
+        let required = [
+            ("substeps", s.substeps as f64, ONE_SUBSTEP),
+            ("chunk_boards", s.chunk_boards as f64, ONE_BOARD_CHUNKS),
+            ("mass_grading", s.mass_grading, REAL_MASSES),
+        ];
+        if let Some(&(field, value, reason)) = required.iter().find(|(_, value, _)| *value != 1.0) {
+            return Err(EngineError::InvalidSetting { field, value, reason });
         }
         let h = if half_width.is_finite() {
             half_width.max(0.0)
