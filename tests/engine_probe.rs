@@ -10,6 +10,18 @@ use benchdragon::run::{run_analytic, run_engine};
 use benchdragon::scene::{load_scene, Study};
 use std::time::Instant;
 
+/// User plus system CPU time of this process so far (s), from
+/// `/proc/self/stat` (Linux; 100 clock ticks per second assumed), so that
+/// the engine's CPU can be told from the analytic model's.
+fn process_cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    let after_name = &stat[stat.rfind(')')? + 2..];
+    let fields: Vec<&str> = after_name.split_whitespace().collect();
+    let utime: f64 = fields.get(11)?.parse().ok()?;
+    let stime: f64 = fields.get(12)?.parse().ok()?;
+    Some((utime + stime) / 100.0)
+}
+
 fn env_f(k: &str) -> Option<f64> {
     std::env::var(k).ok().and_then(|s| s.parse().ok())
 }
@@ -45,6 +57,12 @@ fn probe() {
     if let Some(v) = env_f("PROBE_MAXPGS") {
         scene.engine.max_pgs_iterations = v as usize;
     }
+    if let Some(v) = env_f("PROBE_CHUNK") {
+        scene.engine.chunk_boards = v as usize;
+    }
+    if let Some(v) = env_f("PROBE_GRADE") {
+        scene.engine.mass_grading = v;
+    }
     if let Some(v) = env_f("PROBE_TARGET") {
         scene.engine.residual_target = v;
     }
@@ -52,7 +70,9 @@ fn probe() {
     scene.engine.path_tolerance = env_f("PROBE_PTOL").unwrap_or(f64::INFINITY);
     let analytic = run_analytic(&scene).expect("analytic");
     let start = Instant::now();
+    let cpu0 = process_cpu_seconds();
     let (engine, fig) = run_engine(&scene).expect("engine");
+    let cpu = process_cpu_seconds().zip(cpu0).map(|(b, a)| b - a);
     let wall = start.elapsed().as_secs_f64();
     let c = compare_states(&analytic.states, &engine.states);
     println!("{:?}", fig.sweeps);
@@ -67,9 +87,9 @@ fn probe() {
         .max_by(|a, b| a.speed_error.abs().total_cmp(&b.speed_error.abs()))
         .copied();
     println!(
-        "{name} {t0}..{t1} {:?}: pos {:.3e} m at {:?}; speed {:.3e} m/s at {:?}; joint {:.2e} path {:.2e}; {wall:.2} s wall",
+        "{name} {t0}..{t1} {:?}: pos {:.3e} m at {:?}; speed {:.3e} m/s at {:?}; joint {:.2e} path {:.2e}; {wall:.2} s wall, {:.2} s CPU",
         scene.engine, c.max_position_error, worst.map(|r| (r.t, r.handle)), c.max_speed_error,
-        worst_v.map(|r| (r.t, r.handle)), fig.max_joint_error, fig.max_path_error
+        worst_v.map(|r| (r.t, r.handle)), fig.max_joint_error, fig.max_path_error, cpu.unwrap_or(f64::NAN)
     );
     if let Some(td) = env_f("PROBE_DUMP_T") {
         for r in c.rows.iter().filter(|r| (r.t - td).abs() < 1e-9) {
@@ -251,5 +271,86 @@ fn rapier_stored_joint_impulse_of_a_hanging_box() {
                 w.bodies[prev].linvel().y
             );
         }
+    }
+}
+
+/// How accurately does rapier 0.36 integrate a free multibody? Four boards
+/// of the dragon's size (1.65 m between holes, 7.4 kg) in a straight line,
+/// spinning at 0.11 rad/s (the dragon's turning rate on question 1) about
+/// their common centre of mass, with no other force: the exact motion is a
+/// rigid rotation about the resting centre. Built once from impulse
+/// revolute joints and once as one multibody (`src/engine/chunks.rs`),
+/// stepped for 1 s at 120, 240 and 480 Hz × 4 substeps. Measured: the
+/// multibody keeps its shape to 1e-15 rad but the whole chain drifts
+/// 3.1e-5 / 1.6e-5 / 7.8e-6 m, the impulse chain 7.1e-7 / 3.2e-7 /
+/// 1.6e-7 m: rapier's multibody free motion is first order in the step and
+/// about 45 times less accurate than its rigid bodies'.
+#[test]
+#[ignore = "measurement"]
+fn rapier_free_multibody_spin_drifts_with_the_step() {
+    use rapier2d_f64::prelude::*;
+    let run = |multibody: bool, hz: f64| -> f64 {
+        let mut w = PhysicsWorld::new();
+        w.gravity = Vector::ZERO;
+        w.integration_parameters.dt = 1.0 / hz;
+        w.integration_parameters.num_solver_iterations = 4;
+        let (n, half, omega) = (4, 0.825, 0.11);
+        let (mass, inertia) = (7.4, 7.4 * 1.65 * 1.65 / 12.0);
+        let xs: Vec<f64> = (0..n).map(|k| -2.0 * half * k as f64).collect();
+        let cx = xs.iter().sum::<f64>() / n as f64;
+        let boards: Vec<_> = xs
+            .iter()
+            .map(|&x| {
+                w.insert_body(
+                    RigidBodyBuilder::dynamic()
+                        .translation(Vector::new(x, 0.0))
+                        .linvel(Vector::new(0.0, omega * (x - cx)))
+                        .angvel(omega)
+                        .additional_mass_properties(MassProperties::new(Vector::ZERO, mass, inertia))
+                        .can_sleep(false),
+                )
+            })
+            .collect();
+        for k in 1..n {
+            let hinge = RevoluteJointBuilder::new()
+                .local_anchor1(Vector::new(-half, 0.0))
+                .local_anchor2(Vector::new(half, 0.0))
+                .contacts_enabled(false);
+            if multibody {
+                w.multibody_joints
+                    .insert(boards[k - 1], boards[k], hinge, true)
+                    .expect("joint");
+            } else {
+                w.impulse_joints.insert(boards[k - 1], boards[k], hinge, true);
+            }
+        }
+        if multibody {
+            let link = *w.multibody_joints.rigid_body_link(boards[0]).expect("root");
+            let mb = w.multibody_joints.get_multibody_mut(link.multibody).expect("multibody");
+            mb.damping_mut().fill(0.0);
+            let mut v = mb.generalized_velocity_mut();
+            v[1] = omega * (xs[0] - cx);
+            v[2] = omega;
+        }
+        let steps = hz as usize;
+        for _ in 0..steps {
+            w.step();
+        }
+        let a = omega * steps as f64 / hz;
+        xs.iter()
+            .zip(&boards)
+            .map(|(&x, &b)| {
+                let exact = Vector::new(cx + (x - cx) * a.cos(), (x - cx) * a.sin());
+                (w.bodies[b].translation() - exact).length()
+            })
+            .fold(0.0, f64::max)
+    };
+    for hz in [120.0, 240.0, 480.0] {
+        let (impulse, multibody) = (run(false, hz), run(true, hz));
+        println!("{hz} Hz: impulse chain {impulse:.3e} m, multibody {multibody:.3e} m after 1 s");
+        assert!(
+            multibody > 10.0 * impulse,
+            "the multibody drift is gone: {multibody:e} m"
+        );
     }
 }

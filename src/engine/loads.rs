@@ -94,6 +94,15 @@ use std::collections::VecDeque;
 const ONE_SUBSTEP: &str = "must be 1 to read the carriers' forces: rapier keeps only the last substep's joint \
                            impulses, which with more substeps are not the force the step applied";
 
+/// The reason [`EngineModel::run_with_loads`] gives for multibody chunks.
+const ONE_BOARD_CHUNKS: &str = "must be 1 to read the carriers' forces: the force reading and its ringing window \
+                                were measured on the all-impulse chain only (the window's period counts impulse \
+                                hinges, see `chunks.rs`)";
+
+/// The reason [`EngineModel::run_with_loads`] gives for graded masses.
+const REAL_MASSES: &str = "must be 1 to read the carriers' forces: the joint impulses the forces are read from \
+                           depend on the board masses, so they are the real forces only with the real masses";
+
 impl EngineModel<'_> {
     /// The force on the board at handle `i` ≥ 1 from its pin-slot joint
     /// over the last step (N): −λ_y e_y / Δt, with λ_y rapier's stored
@@ -182,13 +191,15 @@ impl EngineModel<'_> {
         sample_times: &[Second],
         half_width: Second,
     ) -> Result<(Vec<ChainState>, Vec<CarrierLoads>), EngineError> {
-        let substeps = self.settings().substeps;
-        if substeps != 1 {
-            return Err(EngineError::InvalidSetting {
-                field: "substeps",
-                value: substeps as f64,
-                reason: ONE_SUBSTEP,
-            });
+        // Every setting these readings need, with the value it must have (1).
+        let s = self.settings();
+        let required = [
+            ("substeps", s.substeps as f64, ONE_SUBSTEP),
+            ("chunk_boards", s.chunk_boards as f64, ONE_BOARD_CHUNKS),
+            ("mass_grading", s.mass_grading, REAL_MASSES),
+        ];
+        if let Some(&(field, value, reason)) = required.iter().find(|(_, value, _)| *value != 1.0) {
+            return Err(EngineError::InvalidSetting { field, value, reason });
         }
         let h = if half_width.is_finite() {
             half_width.max(0.0)

@@ -67,6 +67,13 @@ pub struct EngineConfig {
     /// Largest allowed distance of a handle from the path before the run stops (m).
     #[serde(default)]
     pub path_tolerance: Option<f64>,
+    /// Boards per rapier multibody chunk (1 = every hinge an impulse joint).
+    #[serde(default)]
+    pub chunk_boards: Option<usize>,
+    /// Per-board solver mass ratio r (1 = real masses; board k weighs r^(−k)
+    /// of its real mass).
+    #[serde(default)]
+    pub mass_grading: Option<f64>,
 }
 
 /// The dragon's boards.
