@@ -48,9 +48,6 @@ pub(crate) struct Driver {
     /// Slot anchor (m) and unit axis of handle i at index i − 1, computed
     /// while the world is borrowed immutably, then written into the joints.
     slots: Vec<(Point2<f64>, Vector2<f64>)>,
-    /// Index into `joints` (and `slots`) of each path joint, by the arena
-    /// index of its handle (`usize::MAX` for a joint that is not one).
-    slot_of: Vec<usize>,
     /// Predicted path parameter of each handle at the end of the step, and
     /// the path sample there: the warm start of the next health check.
     pub predicted: OnPath,
@@ -71,25 +68,19 @@ impl Driver {
         if correction {
             for i in 1..n {
                 let (k, local) = cw.handle_anchor(i);
-                let slot = PinSlotJointBuilder::new(to_rapier_dir(state.tangent[i]))
+                let mut slot: GenericJoint = PinSlotJointBuilder::new(to_rapier_dir(state.tangent[i]))
                     .local_anchor1(to_rapier(state.position[i]))
                     .local_anchor2(local)
-                    .contacts_enabled(false);
+                    .contacts_enabled(false)
+                    .into();
+                // Which slot this joint is, for the one-pass re-anchoring.
+                slot.user_data = SLOT_TAG | (i - 1) as u128;
                 joints.push(cw.world.impulse_joints.insert(cw.ground, cw.boards[k], slot, true));
             }
         }
         let v_prev = (0..n).map(|i| state.tangent[i] * state.speed[i]).collect();
-        let mut slot_of = Vec::new();
-        for (k, &joint) in joints.iter().enumerate() {
-            let index = joint.into_raw_parts().0 as usize;
-            if slot_of.len() <= index {
-                slot_of.resize(index + 1, usize::MAX);
-            }
-            slot_of[index] = k;
-        }
         Self {
             slots: vec![(Point2::origin(), Vector2::x()); joints.len()],
-            slot_of,
             joints,
             v_prev,
             dt_prev: 0.0,
@@ -147,11 +138,11 @@ impl Driver {
         if correcting {
             // One pass over the ground's joints (the path joints) rather
             // than a `get_mut` per joint: see the module doc.
-            let (joints, slots, slot_of) = (&self.joints, &self.slots, &self.slot_of);
+            let slots = &self.slots;
             cw.world
                 .impulse_joints
-                .map_attached_joints_mut(cw.ground, |_, _, handle, joint| {
-                    if let Some(&(anchor, axis)) = slot_of_joint(joints, slot_of, handle).and_then(|k| slots.get(k)) {
+                .map_attached_joints_mut(cw.ground, |_, _, _, joint| {
+                    if let Some(&(anchor, axis)) = slot_index(joint.data.user_data).and_then(|k| slots.get(k)) {
                         joint
                             .data
                             .set_local_anchor1(to_rapier(anchor))
@@ -164,13 +155,13 @@ impl Driver {
     }
 }
 
-/// The index into the path joints `joints` of the joint `handle`, if it is
-/// one (`slot_of` maps arena indices to indices into `joints`).
-fn slot_of_joint(joints: &[ImpulseJointHandle], slot_of: &[usize], handle: ImpulseJointHandle) -> Option<usize> {
-    slot_of
-        .get(handle.into_raw_parts().0 as usize)
-        .copied()
-        .filter(|&k| joints.get(k) == Some(&handle))
+/// Marks a joint's `user_data` as a path joint; the low bits hold its slot
+/// index (handle i − 1).
+const SLOT_TAG: u128 = 1 << 64;
+
+/// The slot index of a joint from its `user_data`, if it is a path joint.
+fn slot_index(user_data: u128) -> Option<usize> {
+    (user_data & SLOT_TAG != 0).then(|| (user_data & u128::from(u64::MAX)) as usize)
 }
 
 /// A unit direction as a rapier vector.
