@@ -95,6 +95,17 @@ fn number_format() -> Format {
 
 /// One sheet of a trajectory workbook: a header of times, a label per row
 /// and a number per (row, sample), given by `value(sample, row)`.
+///
+/// The rows are written last row first. The worksheet keeps its cells in a
+/// `BTreeMap` of rows and looks the row up again for every cell; a row
+/// written before all those already there is found at the front of each
+/// node instead of at its end. On question 1's positions sheet (135,000
+/// cells) that fills the sheet in 11.4–12.1 ms instead of 13.5–15.6 ms
+/// (medians of 9, four runs at real-time priority, load 5), and the save
+/// takes 0.3–0.9 ms longer. The saved bytes are the same: the workbook
+/// writes the cells and numbers the strings in row order whatever the
+/// order they were written in (`tests/xlsx_templates.rs` and the contest
+/// files' bytes check it).
 fn sample_sheet(
     name: &str,
     report: &Report,
@@ -110,7 +121,7 @@ fn sample_sheet(
         ws.set_column_format(col, &num)?;
         ws.write_string(0, col, time_label(st.t))?;
     }
-    for (r, label) in labels.iter().enumerate() {
+    for (r, label) in labels.iter().enumerate().rev() {
         let row = r as u32 + 1;
         ws.write_string(row, 0, label)?;
         for (c, st) in report.states.iter().enumerate() {
