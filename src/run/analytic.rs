@@ -7,6 +7,7 @@ use super::errors::{model_error, study_error};
 use super::report::{new_report, rows_at};
 use super::{head_motion, pictures, scurve_figures};
 use crate::analytic::{first_contact, AnalyticModel, ContactOptions};
+use crate::chain::ChainState;
 use crate::cancel::CancelToken;
 use crate::output::{
     scan_csv, ClearanceFigures, ContactReport, GridPeak, MaxHeadSpeedFigures, MinPitchFigures, Report, ScanRow,
@@ -19,6 +20,7 @@ use crate::studies::{
     ShorteningOptions, SpeedLimitOptions, SpeedLimitResult,
 };
 use crate::units::Second;
+use rayon::prelude::*;
 
 /// Runs `scene` with the analytic model.
 pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
@@ -59,10 +61,26 @@ pub fn run_analytic_cancellable(scene: &Scene, cancel: &CancelToken) -> Result<R
         }
     }
     cancel_point(scene, cancel, &report)?;
-    for st in report.states.iter().chain(report.contact.as_ref().map(|c| &c.state)) {
-        check_chain(scene, st)?;
-    }
-    check_continuous(scene, &model, &report.states)?;
+    // The chords of every state and the table's continuity, side by side
+    // (0.5 and 0.35 ms one after the other on question 1), each failure
+    // reported as when they ran in turn: the first state's chords first.
+    let (chords, continuous) = rayon::join(
+        || {
+            let states: Vec<&ChainState> = report
+                .states
+                .iter()
+                .chain(report.contact.as_ref().map(|c| &c.state))
+                .collect();
+            states
+                .par_iter()
+                .map(|st| check_chain(scene, st))
+                .find_first(Result::is_err)
+                .unwrap_or(Ok(()))
+        },
+        || check_continuous(scene, &model, &report.states),
+    );
+    chords?;
+    continuous?;
     if scene.outputs.loads {
         super::loads::analytic_loads(&model, &mut report);
     }
@@ -90,9 +108,20 @@ fn trajectory(
     report_times: &[Second],
     report: &mut Report,
 ) -> Result<(), SceneError> {
-    report.states = model.trajectory(&scene.times).map_err(|e| model_error(scene, e))?;
-    for &t in report_times {
-        let st = model.state(t).map_err(|e| model_error(scene, e))?;
+    // The report times' states are solved cold (a warm start from the table
+    // would move their last bits), beside the table rather than after it.
+    let (states, at_report_times) = rayon::join(
+        || model.trajectory(&scene.times),
+        || {
+            report_times
+                .par_iter()
+                .map(|&t| model.state(t))
+                .collect::<Vec<_>>()
+        },
+    );
+    report.states = states.map_err(|e| model_error(scene, e))?;
+    for st in at_report_times {
+        let st = st.map_err(|e| model_error(scene, e))?;
         report.rows.extend(rows_at(scene, &st));
     }
     Ok(())
