@@ -7,8 +7,8 @@ use super::errors::{model_error, study_error};
 use super::report::{new_report, rows_at};
 use super::{head_motion, pictures, scurve_figures};
 use crate::analytic::{first_contact, AnalyticModel, ContactOptions};
-use crate::chain::ChainState;
 use crate::cancel::CancelToken;
+use crate::chain::ChainState;
 use crate::output::{
     scan_csv, ClearanceFigures, ContactReport, GridPeak, MaxHeadSpeedFigures, MinPitchFigures, Report, ScanRow,
     ShorteningFigures, StudyFigures, TurnaroundFigures,
@@ -112,12 +112,7 @@ fn trajectory(
     // would move their last bits), beside the table rather than after it.
     let (states, at_report_times) = rayon::join(
         || model.trajectory(&scene.times),
-        || {
-            report_times
-                .par_iter()
-                .map(|&t| model.state(t))
-                .collect::<Vec<_>>()
-        },
+        || report_times.par_iter().map(|&t| model.state(t)).collect::<Vec<_>>(),
     );
     report.states = states.map_err(|e| model_error(scene, e))?;
     for st in at_report_times {
