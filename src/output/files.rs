@@ -16,6 +16,22 @@
 //! 3. the table, last, because it is made in parallel runs and so fills
 //!    whatever cores are left.
 //!
+//! **Making way for the save.** rust_xlsxwriter's save assembles each
+//! sheet's XML on a thread of its own, outside this pool, and deflates only
+//! when both are done. Under a real-time scheduler (`chrt -f`, how the
+//! benches are timed on the shared machine) a thread keeps its core until
+//! it blocks, so a pool thread that went from one job straight to the next
+//! kept the speeds sheet's XML thread off the cores until the jobs ran out,
+//! and the save waited for it. So while the workbook is being saved, a job
+//! that finishes sleeps for [`MAKE_WAY`] before it takes the next one, which
+//! hands its core to the waiting thread: question 1's `end_to_end` bench
+//! 68.2–71.0 ms instead of 76.1–79.1 ms without the pause (three runs of
+//! each in turns, real-time priority, load 3–5.5), the whole `run` 78–79 ms
+//! instead of 85 ms (medians of 30). Under the ordinary scheduler the
+//! threads share the cores anyway (the whole `run` 89.6 against 90.6 ms,
+//! load 4) and the pause costs at most 0.2 ms per job, off the workbook's
+//! chain.
+//!
 //! The bytes do not depend on the order or on the number of threads: every
 //! job makes the same bytes wherever it runs, and the list is put together
 //! in a fixed order at the end.
@@ -27,7 +43,21 @@ use super::{
 };
 use crate::path::Path;
 use rust_xlsxwriter::{Workbook, Worksheet, XlsxError};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Mutex, PoisonError};
+use std::time::Duration;
+
+/// How long a job that finishes while the workbook is being saved blocks
+/// before it takes the next one (see the module doc): long enough for the
+/// scheduler to move a waiting thread onto the core, short beside any job.
+const MAKE_WAY: Duration = Duration::from_micros(200);
+
+/// Blocks for [`MAKE_WAY`] if the workbook is being saved.
+fn make_way(saving: &AtomicBool) {
+    if saving.load(Ordering::Relaxed) {
+        std::thread::sleep(MAKE_WAY);
+    }
+}
 
 /// Which files beyond the data files a run writes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -139,6 +169,9 @@ fn make(report: &Report, path: Option<&dyn Path>, options: FileOptions) -> Made 
     // The trajectory workbook's two filled sheets, until both are there.
     let sheets: Mutex<[Option<Result<Worksheet, XlsxError>>; 2]> = Mutex::new([None, None]);
     let drawable = !report.states.is_empty() || report.study_plot.is_some();
+    // Set while the trajectory workbook is saved.
+    let saving = AtomicBool::new(false);
+    let saving = &saving;
     rayon::scope_fifo(|s| {
         if report.outputs.xlsx.is_some() {
             match &report.contact {
@@ -165,7 +198,10 @@ fn make(report: &Report, path: Option<&dyn Path>, options: FileOptions) -> Made 
                             };
                             // The sheet filled last saves the workbook.
                             if let Some([Some(positions), Some(speeds)]) = both {
-                                match positions.and_then(|p| sheets_workbook(report, p, speeds?)) {
+                                saving.store(true, Ordering::Relaxed);
+                                let saved = positions.and_then(|p| sheets_workbook(report, p, speeds?));
+                                saving.store(false, Ordering::Relaxed);
+                                match saved {
                                     Ok((bytes, cells)) => {
                                         put(workbook, Ok(bytes));
                                         put(spent, cells);
@@ -180,10 +216,16 @@ fn make(report: &Report, path: Option<&dyn Path>, options: FileOptions) -> Made 
         }
         if let Some(format) = options.pictures.filter(|_| drawable) {
             let pictures = &pictures;
-            s.spawn_fifo(move |_| put(pictures, report_pictures(report, path, format)));
+            s.spawn_fifo(move |_| {
+                put(pictures, report_pictures(report, path, format));
+                make_way(saving);
+            });
         }
         if options.animation && !report.states.is_empty() {
-            s.spawn_fifo(|_| put(&animation, report_animation(report, path)));
+            s.spawn_fifo(|_| {
+                put(&animation, report_animation(report, path));
+                make_way(saving);
+            });
         }
         if report.outputs.trajectory_csv {
             s.spawn_fifo(|_| put(&csv, trajectory_csv(report)));
