@@ -19,11 +19,24 @@
 //! edit (of this process, which runs the server). Bounded in count (`EDITS`
 //! per client) and time (each request times out after 30 s).
 //!
-//! `cargo bench --bench serve_load` (add `-- --quick` for 10 edits a
-//! client). The load average at the start is printed, since the figures
+//! Each answered edit's latency is also split by the server's
+//! `Server-Timing` header (`src/serve/edit_timing.rs`) into the run
+//! queue's wait, the parse, the model run, the drawing, and the rest (HTTP,
+//! the body's transfer, thread hand-offs: the client's latency less the
+//! server's phases), at p50 and p99 and averaged over the slowest 5 %.
+//!
+//! Beside each row, the CPU that other processes took during it (cores,
+//! from `/proc/stat` less this process): a run beside a build is not a
+//! measure of the server.
+//!
+//! `cargo bench --bench serve_load` runs both modes with 1, 2, 4 and 8
+//! clients; options after `--`: `--quick` (10 edits a client),
+//! `--clients N` (only N clients), `--mode paced|closed` (one mode),
+//! `--runs N` (the server's run slots, `ServeLimits::runs`, instead of one
+//! per core), `--help`. The load average at the start is printed, since the figures
 //! depend on what else runs on the machine.
 
-use benchdragon::serve::{ServeOptions, Server};
+use benchdragon::serve::{EditTiming, ServeOptions, Server};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
@@ -55,6 +68,30 @@ fn cpu_time() -> Duration {
     Duration::from_millis(ticks * 10)
 }
 
+/// Busy CPU time of the whole machine so far (all processes, from the
+/// first line of `/proc/stat`, in clock ticks of 1/100 s): less this
+/// process's [`cpu_time`], what other jobs took during a run.
+fn machine_busy() -> Duration {
+    let stat = std::fs::read_to_string("/proc/stat").unwrap_or_default();
+    let ticks: Vec<u64> = stat
+        .lines()
+        .next()
+        .unwrap_or("")
+        .split_whitespace()
+        .skip(1)
+        .filter_map(|x| x.parse().ok())
+        .collect();
+    // user nice system idle iowait irq softirq steal: all but idle and iowait.
+    let busy: u64 = ticks
+        .iter()
+        .take(8)
+        .enumerate()
+        .filter(|(i, _)| *i != 3 && *i != 4)
+        .map(|(_, t)| t)
+        .sum();
+    Duration::from_millis(busy * 10)
+}
+
 /// A small deterministic generator (SplitMix64) for the jitter and phases.
 struct Jitter(u64);
 
@@ -70,10 +107,15 @@ impl Jitter {
 
 /// One edit's outcome.
 enum Outcome {
-    /// Answered with a drawing after this long.
-    Drawn(Duration),
-    /// Cancelled by the same client's newer edit.
+    /// Answered with a drawing after this long, its phases as the server
+    /// timed them.
+    Drawn(Duration, EditTiming),
+    /// Cancelled by the same client's newer edit: skipped in the queue
+    /// (`superseded`) or stopped while it ran (`cancelled`).
     Superseded,
+    /// Refused at once because the run queue was full (`busy`): the server
+    /// is swamped, by this bench or by other jobs on the machine.
+    Busy,
 }
 
 /// Sends edit `k` of client `c` and waits for the whole answer.
@@ -86,6 +128,11 @@ fn edit(agent: &ureq::Agent, url: &str, text: &str, c: usize, k: usize) -> Outco
         .header("x-client", &format!("bench-{c}"))
         .send(&body)
         .expect("the edit is answered");
+    let timing = resp
+        .headers()
+        .get("server-timing")
+        .and_then(|v| v.to_str().ok())
+        .and_then(EditTiming::parse_header);
     let bytes = resp
         .body_mut()
         .with_config()
@@ -93,12 +140,16 @@ fn edit(agent: &ureq::Agent, url: &str, text: &str, c: usize, k: usize) -> Outco
         .read_to_vec()
         .expect("the answer's body");
     if bytes.starts_with(b"BDR1") {
-        return Outcome::Drawn(t.elapsed());
+        let elapsed = t.elapsed();
+        return Outcome::Drawn(elapsed, timing.expect("a drawing carries its Server-Timing header"));
     }
     let text = String::from_utf8_lossy(&bytes);
+    if text.contains("\"busy\"") {
+        return Outcome::Busy;
+    }
     assert!(
-        text.contains("\"superseded\""),
-        "a drawing or a superseded edit, got {text}"
+        text.contains("\"superseded\"") || text.contains("\"cancelled\""),
+        "a drawing, a superseded (or cancelled) or a busy edit, got {text}"
     );
     Outcome::Superseded
 }
@@ -154,38 +205,105 @@ fn paced(url: &str, text: &str, n: usize, edits: usize) -> Vec<Outcome> {
     outcomes.into_inner().expect("outcomes")
 }
 
-fn report(n: usize, outcomes: &[Outcome], wall: Duration, cpu: Duration) {
-    let mut drawn: Vec<Duration> = outcomes
+fn report(
+    n: usize,
+    outcomes: &[Outcome],
+    wall: Duration,
+    cpu: Duration,
+    others: Duration,
+) -> Vec<(Duration, EditTiming)> {
+    let mut timed: Vec<(Duration, EditTiming)> = outcomes
         .iter()
         .filter_map(|o| match o {
-            Outcome::Drawn(d) => Some(*d),
-            Outcome::Superseded => None,
+            Outcome::Drawn(d, t) => Some((*d, *t)),
+            Outcome::Superseded | Outcome::Busy => None,
         })
         .collect();
-    drawn.sort();
-    let superseded = outcomes.len() - drawn.len();
+    timed.sort_by_key(|(d, _)| *d);
+    let drawn: Vec<Duration> = timed.iter().map(|(d, _)| *d).collect();
+    let busy = outcomes.iter().filter(|o| matches!(o, Outcome::Busy)).count();
+    let superseded = outcomes.len() - drawn.len() - busy;
     let ms = |d: Duration| d.as_secs_f64() * 1e3;
     println!(
-        "| {n} | {} | {superseded} | {:.1} | {:.1} | {:.1} | {:.0} | {:.1} |",
+        "| {n} | {} | {superseded} | {busy} | {:.1} | {:.1} | {:.1} | {:.0} | {:.1} | {:.2} |",
         drawn.len(),
         ms(percentile(&drawn, 0.5)),
         ms(percentile(&drawn, 0.99)),
         ms(*drawn.last().expect("at least one edit answered")),
         drawn.len() as f64 / wall.as_secs_f64(),
-        ms(cpu) / outcomes.len() as f64
+        ms(cpu) / outcomes.len() as f64,
+        others.as_secs_f64() / wall.as_secs_f64()
     );
+    timed
+}
+
+/// The phases of the answered edits (sorted by latency): p50 and p99 of
+/// each, and their means over the slowest 5 %.
+fn breakdown(n: usize, timed: &[(Duration, EditTiming)]) {
+    let phases: [(&str, fn(&(Duration, EditTiming)) -> Duration); 6] = [
+        ("latency", |(d, _)| *d),
+        ("wait", |(_, t)| t.wait),
+        ("parse", |(_, t)| t.parse),
+        ("model", |(_, t)| t.model),
+        ("draw", |(_, t)| t.draw),
+        ("rest", |(d, t)| d.saturating_sub(t.wait + t.parse + t.model + t.draw)),
+    ];
+    let ms = |d: Duration| d.as_secs_f64() * 1e3;
+    let slow = &timed[timed.len() - timed.len().div_ceil(20)..];
+    let cells: Vec<String> = phases
+        .iter()
+        .map(|(_, f)| {
+            let mut v: Vec<Duration> = timed.iter().map(f).collect();
+            v.sort();
+            let mean = slow.iter().map(f).sum::<Duration>() / slow.len() as u32;
+            format!(
+                "{:.1} / {:.1} / {:.1}",
+                ms(percentile(&v, 0.5)),
+                ms(percentile(&v, 0.99)),
+                ms(mean)
+            )
+        })
+        .collect();
+    println!("| {n} | {} |", cells.join(" | "));
+}
+
+/// The value after `--name`, if given.
+fn option(name: &str) -> Option<String> {
+    let args: Vec<String> = std::env::args().collect();
+    args.iter()
+        .position(|a| a == name)
+        .and_then(|i| args.get(i + 1).cloned())
 }
 
 fn main() {
+    if std::env::args().any(|a| a == "--help" || a == "-h") {
+        println!(
+            "serve_load [--quick] [--clients N] [--mode paced|closed] [--runs N]: see the header of benches/serve_load.rs"
+        );
+        return;
+    }
     let quick = std::env::args().any(|a| a == "--quick");
     let edits = if quick { 10 } else { EDITS };
+    let clients: Vec<usize> = match option("--clients") {
+        Some(n) => vec![n.parse().expect("--clients takes a number of clients")],
+        None => CLIENTS.to_vec(),
+    };
+    let only = option("--mode");
+    assert!(
+        only.as_deref().is_none_or(|m| m == "paced" || m == "closed"),
+        "--mode is paced or closed"
+    );
     let scene = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/q1_coil_in.ron");
     let text = std::fs::read_to_string(&scene).expect("scenes/q1_coil_in.ron");
     assert!(
         text.contains("pitch: 0.55"),
         "question 1's pitch is where the bench edits it"
     );
-    let server = Server::start(ServeOptions::default()).expect("start the server");
+    let mut options = ServeOptions::default();
+    if let Some(r) = option("--runs") {
+        options.limits.runs = r.parse().expect("--runs takes a number of run slots");
+    }
+    let server = Server::start(options).expect("start the server");
     let url = format!("{}api/run", server.url());
     let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
     println!(
@@ -194,27 +312,41 @@ fn main() {
         load.trim()
     );
     type Mode = fn(&str, &str, usize, usize) -> Vec<Outcome>;
-    let modes: [(&str, Mode); 2] = [
+    let modes: [(&str, &str, Mode); 2] = [
         (
+            "paced",
             "paced: one edit per client every 150-200 ms, as the page sends them (the goal's measure)",
             paced,
         ),
         (
+            "closed",
             "closed loop: each client's next edit as soon as the last is answered (saturation)",
             closed_loop,
         ),
     ];
-    for (title, mode) in modes {
+    for (name, title, mode) in modes {
+        if only.as_deref().is_some_and(|m| m != name) {
+            continue;
+        }
         println!("\n{title}\n");
         println!(
-            "| clients | answered | superseded | p50 (ms) | p99 (ms) | max (ms) | answered/s | CPU per edit (ms) |"
+            "| clients | answered | superseded | busy | p50 (ms) | p99 (ms) | max (ms) | answered/s | CPU per edit (ms) | other jobs' CPU (cores) |"
         );
-        println!("|---|---|---|---|---|---|---|---|");
-        for &n in &CLIENTS {
+        println!("|---|---|---|---|---|---|---|---|---|---|");
+        let mut timed = Vec::new();
+        for &n in &clients {
             let start = Instant::now();
-            let cpu0 = cpu_time();
+            let (cpu0, busy0) = (cpu_time(), machine_busy());
             let outcomes = mode(&url, &text, n, edits);
-            report(n, &outcomes, start.elapsed(), cpu_time() - cpu0);
+            let cpu = cpu_time() - cpu0;
+            let others = (machine_busy() - busy0).saturating_sub(cpu);
+            timed.push((n, report(n, &outcomes, start.elapsed(), cpu, others)));
+        }
+        println!("\nwhere the answered edits' time went (ms): p50 / p99 / mean of the slowest 5 %; rest = latency less the server's phases\n");
+        println!("| clients | latency | queue wait | parse | model | draw | rest (HTTP, hand-offs) |");
+        println!("|---|---|---|---|---|---|---|");
+        for (n, t) in &timed {
+            breakdown(*n, t);
         }
     }
 }

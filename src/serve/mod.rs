@@ -6,7 +6,8 @@
 //! Layers: `server.rs` binds, accepts and bounds connections; `routes.rs`
 //! maps requests to runs; `queue.rs` admits at most one run per core and a
 //! bounded queue, cancelling a client's older run; `drawing.rs` packs a
-//! result into compact binary arrays for the page; `engine_stream.rs` streams
+//! result into compact binary arrays for the page; `edit_timing.rs` says
+//! where an edit's time went (its `Server-Timing` header); `engine_stream.rs` streams
 //! an engine run as JSON lines; `results_zip.rs` packs a run's files;
 //! `api_error.rs` turns every failure into a JSON body with the CLI's
 //! message; `catalog.rs` holds the scene files named on the command line,
@@ -16,6 +17,7 @@
 mod api_error;
 mod catalog;
 mod drawing;
+mod edit_timing;
 mod engine_stream;
 mod queue;
 mod results_zip;
@@ -25,6 +27,7 @@ mod server;
 pub use self::api_error::ApiError;
 pub use self::catalog::{Catalog, CatalogEntry};
 pub use self::drawing::{drawing_bytes, DRAWING_MAGIC, MAX_DRAWN_FRAMES};
+pub use self::edit_timing::EditTiming;
 pub use self::queue::{RunQueue, Ticket};
 pub use self::results_zip::results_zip;
 pub use self::server::{serve, ServeLimits, ServeOptions, Server};

@@ -7,7 +7,7 @@
 //! | `GET /`, `GET /app.js` | the page ([`INDEX_HTML`], [`APP_JS`]) |
 //! | `GET /api/scenes` | `[{id, file, stem}]`, the command line's scenes |
 //! | `GET /api/scenes/{id}` | that file's text, read now |
-//! | `POST /api/run` | scene text → drawing (`drawing.rs`) |
+//! | `POST /api/run` | scene text → drawing (`drawing.rs`), its phases in `Server-Timing` |
 //! | `POST /api/engine` | scene text → engine run's JSON lines |
 //! | `POST /api/results` | scene text → zip of the files `run` writes |
 //! | `GET /api/status` | runs in flight and the limits |
@@ -20,6 +20,7 @@
 use super::api_error::ApiError;
 use super::catalog::Catalog;
 use super::drawing::drawing_bytes;
+use super::edit_timing::EditTiming;
 use super::engine_stream::engine_response;
 use super::queue::RunQueue;
 use super::results_zip::results_zip;
@@ -28,7 +29,7 @@ use crate::run::run_analytic_cancellable;
 use crate::scene::parse_scene;
 use axum::body::Body;
 use axum::extract::{Path, State};
-use axum::http::{header, HeaderMap, StatusCode};
+use axum::http::{header, HeaderMap, HeaderName, StatusCode};
 use axum::response::{Html, IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
@@ -36,6 +37,7 @@ use futures_util::StreamExt as _;
 use serde_json::json;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
+use std::time::Instant;
 
 /// The page.
 pub const INDEX_HTML: &str = include_str!("assets/index.html");
@@ -177,19 +179,31 @@ fn client(s: &AppState, headers: &HeaderMap) -> String {
 async fn run_edit(State(s): State<Arc<AppState>>, headers: HeaderMap, body: Body) -> Result<Response, ApiError> {
     let (file, text) = scene_input(&s, &headers, body).await?;
     let ticket = s.queue.begin(&client(&s, &headers), "edit");
-    let bytes = s
+    let asked = Instant::now();
+    let (bytes, timing) = s
         .queue
         .run(ticket.token(), s.limits.analytic_budget, move |cancel| {
+            let started = Instant::now();
             let scene = parse_scene(&text, &file)?;
+            let parsed = Instant::now();
             let report = run_analytic_cancellable(&scene, cancel)?;
-            Ok(drawing_bytes(&scene, &report))
+            let ran = Instant::now();
+            let bytes = drawing_bytes(&scene, &report);
+            let timing = EditTiming {
+                wait: started - asked,
+                parse: parsed - started,
+                model: ran - parsed,
+                draw: ran.elapsed(),
+            };
+            Ok((bytes, timing))
         })
         .await?;
     ticket.finish();
     Ok((
         [
-            (header::CONTENT_TYPE, "application/octet-stream"),
-            (header::CACHE_CONTROL, "no-store"),
+            (header::CONTENT_TYPE, "application/octet-stream".to_string()),
+            (header::CACHE_CONTROL, "no-store".to_string()),
+            (HeaderName::from_static("server-timing"), timing.header_value()),
         ],
         bytes,
     )
