@@ -5,7 +5,8 @@
 //!
 //! Layers: `server.rs` binds, accepts and bounds connections; `routes.rs`
 //! maps requests to runs; `queue.rs` admits at most one run per core and a
-//! bounded queue, cancelling a client's older run; `drawing.rs` packs a
+//! bounded queue, cancelling a client's older run; `run_pools.rs` gives each
+//! run slot its own rayon pool; `drawing.rs` packs a
 //! result into compact binary arrays for the page; `edit_timing.rs` says
 //! where an edit's time went (its `Server-Timing` header); `engine_stream.rs` streams
 //! an engine run as JSON lines; `results_zip.rs` packs a run's files;
@@ -22,6 +23,7 @@ mod engine_stream;
 mod queue;
 mod results_zip;
 mod routes;
+mod run_pools;
 mod server;
 
 pub use self::api_error::ApiError;

@@ -6,14 +6,16 @@
 //! stops at its next step. Dropping a [`Ticket`] (its request gone because
 //! the client went away) cancels it too.
 //!
-//! Runs execute on tokio's blocking pool; a panic there is caught at this
-//! boundary (`catch_unwind`, a last resort: the models return errors for
-//! every input a user can reach) and answered as an `internal` error. The
+//! Runs execute on their slot's own rayon pool (`run_pools.rs`), never
+//! two runs in one pool; a panic there is caught at this boundary
+//! (`catch_unwind`, a last resort: the models return errors for every
+//! input a user can reach) and answered as an `internal` error. The
 //! analytic model has no cancel points, so a run past its time budget is
 //! answered with a `budget` error while its thread finishes; it keeps its
 //! permit until then, so the runs in flight never exceed `runs`.
 
 use super::api_error::ApiError;
+use super::run_pools::RunPools;
 use crate::cancel::CancelToken;
 use axum::http::StatusCode;
 use std::collections::HashMap;
@@ -39,6 +41,8 @@ pub struct RunQueue {
     next: AtomicU64,
     /// Each lane's current run: its generation and token.
     lanes: Mutex<HashMap<LaneKey, (u64, CancelToken)>>,
+    /// One pool per permit.
+    pools: Arc<RunPools>,
 }
 
 /// One request's claim on its client's lane; cancels its run when dropped
@@ -54,17 +58,20 @@ pub struct Ticket {
 
 impl RunQueue {
     /// A queue running at most `runs` (≥ 1) at once with at most
-    /// `max_waiting` more waiting.
-    pub fn new(runs: usize, max_waiting: usize) -> Arc<Self> {
+    /// `max_waiting` more waiting, each run on its own rayon pool of one
+    /// thread per core.
+    pub fn new(runs: usize, max_waiting: usize) -> Result<Arc<Self>, rayon::ThreadPoolBuildError> {
         let runs = runs.max(1);
-        Arc::new(Self {
+        let pools = RunPools::new(runs, threads_per_run())?;
+        Ok(Arc::new(Self {
             permits: Arc::new(Semaphore::new(runs)),
             runs,
             max_waiting,
             waiting: AtomicUsize::new(0),
             next: AtomicU64::new(0),
             lanes: Mutex::new(HashMap::new()),
-        })
+            pools,
+        }))
     }
 
     /// Runs in flight now (for tests and the status route).
@@ -103,7 +110,7 @@ impl RunQueue {
         }
     }
 
-    /// Runs `work` on the blocking pool once a permit is free, within
+    /// Runs `work` on a run slot's pool once a permit is free, within
     /// `budget`. Refused at once with `busy` when the queue is full; skipped
     /// with `superseded` when `token` was cancelled while it waited.
     pub async fn run<T, W>(&self, token: &CancelToken, budget: Duration, work: W) -> Result<T, ApiError>
@@ -132,12 +139,18 @@ impl RunQueue {
         if token.is_cancelled() {
             return Err(superseded());
         }
+        let Some(lease) = self.pools.take() else {
+            return Err(internal(
+                "no run pool was free for an admitted run; this is a bug, please report it",
+            ));
+        };
         let t = token.clone();
-        let handle = tokio::task::spawn_blocking(move || {
-            let _permit = permit;
-            std::panic::catch_unwind(AssertUnwindSafe(|| work(&t)))
+        let (tx, rx) = tokio::sync::oneshot::channel();
+        lease.spawn(move || {
+            let _ = tx.send(std::panic::catch_unwind(AssertUnwindSafe(|| work(&t))));
+            permit
         });
-        match tokio::time::timeout(budget, handle).await {
+        match tokio::time::timeout(budget, rx).await {
             Err(_) => {
                 token.cancel();
                 Err(ApiError::new(
@@ -149,7 +162,7 @@ impl RunQueue {
                     ),
                 ))
             }
-            Ok(Err(join)) => Err(internal(&format!("the run's thread failed: {join}"))),
+            Ok(Err(_)) => Err(internal("the run's thread ended without an answer")),
             Ok(Ok(Err(panic))) => {
                 let what = panic
                     .downcast_ref::<&str>()
@@ -188,6 +201,16 @@ impl Drop for Ticket {
     }
 }
 
+/// The threads of each run's pool: every core, so that a run alone uses
+/// them all (a question-1 edit's run takes 7.6 ms on two threads against
+/// 10.8 ms on one, `benches/serve_load.rs` with one client); runs in flight
+/// together share the cores through the operating system's scheduler,
+/// which, unlike one shared rayon pool, never makes a run wait for another
+/// run's task.
+fn threads_per_run() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
 /// The error of a run a newer request of the same client replaced.
 pub(super) fn superseded() -> ApiError {
     ApiError::new(
@@ -207,7 +230,7 @@ mod tests {
 
     #[tokio::test]
     async fn a_newer_edit_cancels_the_older_and_the_lane_is_freed() {
-        let q = RunQueue::new(1, 4);
+        let q = RunQueue::new(1, 4).unwrap();
         let a = q.begin("page", "edit");
         let b = q.begin("page", "edit");
         assert!(a.token().is_cancelled());
@@ -223,7 +246,7 @@ mod tests {
 
     #[tokio::test]
     async fn a_panic_is_an_internal_error() {
-        let q = RunQueue::new(1, 4);
+        let q = RunQueue::new(1, 4).unwrap();
         let t = q.begin("page", "edit");
         let r: Result<(), _> = q.run(t.token(), Duration::from_secs(5), |_| panic!("boom")).await;
         let e = r.unwrap_err();

@@ -115,7 +115,7 @@ impl Server {
             .context("starting the server's runtime")?;
         let state = Arc::new(AppState {
             catalog,
-            queue: RunQueue::new(limits.runs, limits.queue),
+            queue: RunQueue::new(limits.runs, limits.queue).context("starting the run pools")?,
             limits,
             anonymous: AtomicU64::new(0),
         });
