@@ -240,19 +240,21 @@ fn report(
 /// The phases of the answered edits (sorted by latency): p50 and p99 of
 /// each, and their means over the slowest 5 %.
 fn breakdown(n: usize, timed: &[(Duration, EditTiming)]) {
-    let phases: [(&str, fn(&(Duration, EditTiming)) -> Duration); 6] = [
-        ("latency", |(d, _)| *d),
-        ("wait", |(_, t)| t.wait),
-        ("parse", |(_, t)| t.parse),
-        ("model", |(_, t)| t.model),
-        ("draw", |(_, t)| t.draw),
-        ("rest", |(d, t)| d.saturating_sub(t.wait + t.parse + t.model + t.draw)),
+    /// One column: an edit's latency or one of its phases.
+    type Phase = fn(&(Duration, EditTiming)) -> Duration;
+    let phases: [Phase; 6] = [
+        |(d, _)| *d,
+        |(_, t)| t.wait,
+        |(_, t)| t.parse,
+        |(_, t)| t.model,
+        |(_, t)| t.draw,
+        |(d, t)| d.saturating_sub(t.wait + t.parse + t.model + t.draw),
     ];
     let ms = |d: Duration| d.as_secs_f64() * 1e3;
     let slow = &timed[timed.len() - timed.len().div_ceil(20)..];
     let cells: Vec<String> = phases
         .iter()
-        .map(|(_, f)| {
+        .map(|f| {
             let mut v: Vec<Duration> = timed.iter().map(f).collect();
             v.sort();
             let mean = slow.iter().map(f).sum::<Duration>() / slow.len() as u32;
