@@ -171,8 +171,16 @@ fn a_newer_edit_from_the_same_page_supersedes_a_queued_one() {
                     std::thread::sleep(Duration::from_millis(30 * i));
                     let (status, body) = post(server, "/api/run", page, text);
                     if status != 200 {
+                        // A queued edit is superseded; one already running
+                        // when the newer one arrives (the first, whenever it
+                        // takes over 30 ms, as on a loaded machine) is
+                        // cancelled: both are the server keeping only the
+                        // newest edit of a page.
                         let e = json(&body);
-                        assert!(e["kind"] == "superseded" || e["kind"] == "busy", "{e}");
+                        assert!(
+                            e["kind"] == "superseded" || e["kind"] == "cancelled" || e["kind"] == "busy",
+                            "{e}"
+                        );
                     }
                     status
                 })
