@@ -45,6 +45,8 @@ use std::time::{Duration, Instant};
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
 const EDITS: usize = 40;
+/// Edits per client before the timed rows, not counted (see `main`).
+const WARMUP_EDITS: usize = 5;
 const CLIENTS: [usize; 4] = [1, 2, 4, 8];
 /// The page's debounce (ms), `DEBOUNCE_MS` in `src/serve/assets/app.js`.
 const DEBOUNCE_MS: u64 = 150;
@@ -313,6 +315,14 @@ fn main() {
         text.len(),
         load.trim()
     );
+    // Warm-up, not counted: a fresh server's first edits also start its run
+    // slots' thread pools and grow the allocator's heaps. Without it, the
+    // first run after the machine had idled a few seconds had its p99 at
+    // 51-59 ms, and the runs straight after it 24-35 ms (8 paced clients,
+    // idle machine, 22 December 2026). A server left running serves warm;
+    // the rows below measure that.
+    let warm_clients = clients.iter().copied().max().unwrap_or(1);
+    let _ = paced(&url, &text, warm_clients, WARMUP_EDITS);
     type Mode = fn(&str, &str, usize, usize) -> Vec<Outcome>;
     let modes: [(&str, &str, Mode); 2] = [
         (
