@@ -10,9 +10,10 @@
 //! two runs in one pool; a panic there is caught at this boundary
 //! (`catch_unwind`, a last resort: the models return errors for every
 //! input a user can reach) and answered as an `internal` error. The
-//! analytic model has no cancel points, so a run past its time budget is
-//! answered with a `budget` error while its thread finishes; it keeps its
-//! permit until then, so the runs in flight never exceed `runs`.
+//! run past its time budget is answered with a `budget` error at once and
+//! its token cancelled; the models stop at their next cancel point (a chain
+//! solve or an engine step), and the run keeps its permit until its thread
+//! has returned, so the runs in flight never exceed `runs`.
 
 use super::api_error::ApiError;
 use super::run_pools::RunPools;
