@@ -9,7 +9,7 @@
 //! Runs execute on their slot's own rayon pool (`run_pools.rs`), never
 //! two runs in one pool; a panic there is caught at this boundary
 //! (`catch_unwind`, a last resort: the models return errors for every
-//! input a user can reach) and answered as an `internal` error. The
+//! input a user can reach) and answered as an `internal` error. A
 //! run past its time budget is answered with a `budget` error at once and
 //! its token cancelled; the models stop at their next cancel point (a chain
 //! solve or an engine step), and the run keeps its permit until its thread
