@@ -8,7 +8,6 @@ use super::report::{new_report, rows_at};
 use super::{head_motion, pictures, scurve_figures};
 use crate::analytic::{first_contact, AnalyticModel, ContactOptions};
 use crate::cancel::CancelToken;
-use crate::chain::ChainState;
 use crate::output::{
     scan_csv, ClearanceFigures, ContactReport, GridPeak, MaxHeadSpeedFigures, MinPitchFigures, Report, ScanRow,
     ShorteningFigures, StudyFigures, TurnaroundFigures,
@@ -66,13 +65,10 @@ pub fn run_analytic_cancellable(scene: &Scene, cancel: &CancelToken) -> Result<R
     // reported as when they ran in turn: the first state's chords first.
     let (chords, continuous) = rayon::join(
         || {
-            let states: Vec<&ChainState> = report
+            report
                 .states
-                .iter()
-                .chain(report.contact.as_ref().map(|c| &c.state))
-                .collect();
-            states
                 .par_iter()
+                .chain(report.contact.as_ref().map(|c| &c.state))
                 .map(|st| check_chain(scene, st))
                 .find_first(Result::is_err)
                 .unwrap_or(Ok(()))

@@ -67,10 +67,9 @@ impl PoolLease {
         let pool = Arc::clone(self.pool.as_ref().expect("a lease holds its pool until dropped"));
         // The lease moves into the task, so the pool returns to the free
         // list only once the work is over.
-        let lease = self;
         pool.spawn(move || {
             let guard = work();
-            drop(lease);
+            drop(self);
             drop(guard);
         });
     }
