@@ -315,12 +315,12 @@ fn main() {
         text.len(),
         load.trim()
     );
-    // Warm-up, not counted: a fresh server's first edits also start its run
-    // slots' thread pools and grow the allocator's heaps. Without it, the
-    // first run after the machine had idled a few seconds had its p99 at
-    // 51-59 ms, and the runs straight after it 24-35 ms (8 paced clients,
-    // idle machine, 22 December 2026). A server left running serves warm;
-    // the rows below measure that.
+    // Warm-up, not counted: a fresh server's first edits are its run
+    // threads' and heaps' first use. Without it, the first run after the
+    // machine had idled a few seconds had its p99 at 51-59 ms, and the runs
+    // straight after it 24-35 ms; with it, runs after the same pauses stayed
+    // at 26-38 ms (8 paced clients, idle machine, 22 December 2026). A
+    // server left running serves warm; the rows below measure that.
     let warm_clients = clients.iter().copied().max().unwrap_or(1);
     let _ = paced(&url, &text, warm_clients, WARMUP_EDITS);
     type Mode = fn(&str, &str, usize, usize) -> Vec<Outcome>;
