@@ -147,10 +147,15 @@ impl RunQueue {
         };
         let t = token.clone();
         let (tx, rx) = tokio::sync::oneshot::channel();
-        lease.spawn(move || {
-            let _ = tx.send(std::panic::catch_unwind(AssertUnwindSafe(|| work(&t))));
-            permit
-        });
+        // The permit is released before the answer is sent: a run's answer
+        // arrives only once the run no longer counts as in flight.
+        lease.spawn(
+            move || std::panic::catch_unwind(AssertUnwindSafe(|| work(&t))),
+            move |answer| {
+                drop(permit);
+                let _ = tx.send(answer);
+            },
+        );
         match tokio::time::timeout(budget, rx).await {
             Err(_) => {
                 token.cancel();

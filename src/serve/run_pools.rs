@@ -57,20 +57,22 @@ impl RunPools {
 
 impl PoolLease {
     /// Runs `work` on one of the pool's threads (its parallel iterators and
-    /// joins stay in this pool), gives the pool back, then drops what `work`
-    /// returned (the run's permit: a run admitted after it finds the pool free).
-    pub fn spawn<W, G>(self, work: W)
+    /// joins stay in this pool), gives the pool back, then hands what `work`
+    /// returned to `then`, on the same thread. The queue releases the run's
+    /// permit and sends its answer in `then`, so a run admitted after it
+    /// finds the pool free, and whoever reads the answer finds the run over.
+    pub fn spawn<W, T, A>(self, work: W, then: A)
     where
-        W: FnOnce() -> G + Send + 'static,
-        G: 'static,
+        W: FnOnce() -> T + Send + 'static,
+        A: FnOnce(T) + Send + 'static,
     {
         let pool = Arc::clone(self.pool.as_ref().expect("a lease holds its pool until dropped"));
         // The lease moves into the task, so the pool returns to the free
         // list only once the work is over.
         pool.spawn(move || {
-            let guard = work();
+            let done = work();
             drop(self);
-            drop(guard);
+            then(done);
         });
     }
 }
@@ -105,7 +107,10 @@ mod tests {
         for file in ["q1_coil_in.ron", "q2_collision.ron", "formation_serpentine.ron"] {
             let global = drawing_of(file);
             let (tx, rx) = std::sync::mpsc::channel();
-            pools.take().unwrap().spawn(move || tx.send(drawing_of(file)).unwrap());
+            pools
+                .take()
+                .unwrap()
+                .spawn(move || drawing_of(file), move |d| tx.send(d).unwrap());
             assert!(global == rx.recv().unwrap(), "{file}: the drawings differ");
         }
     }
@@ -116,8 +121,8 @@ mod tests {
         let lease = pools.take().unwrap();
         assert!(pools.take().is_none(), "one pool, taken");
         let (tx, rx) = std::sync::mpsc::channel::<()>();
-        lease.spawn(move || tx);
-        // The guard (the sender) is dropped only after the pool is back.
+        lease.spawn(|| (), move |()| drop(tx));
+        // The sender is dropped (in `then`) only after the pool is back.
         assert!(rx.recv().is_err());
         assert!(pools.take().is_some());
     }
