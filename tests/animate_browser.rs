@@ -29,6 +29,9 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
+#[path = "serve_common/cdp.rs"]
+#[allow(dead_code, reason = "this file drives the page through a few of its calls")]
+mod cdp;
 #[path = "common/chromium.rs"]
 mod chromium;
 use chromium::{chromium_binary, chromium_present};
@@ -258,14 +261,20 @@ fn the_animation_page_draws_the_dragon_and_its_slider_moves_it() {
         (Some(true), Some("Pause"))
     );
     assert_eq!(r["pausedLabel"], "Play");
-    let played = selftest(&dir, &page, "t=5&play&selftest=1500", "question-1-played");
-    assert_eq!(played["wasPlaying"], true, "#play starts playback: {played}");
-    // Any advance counts: under load headless Chromium may draw few frames in 1.5 s.
-    assert!(
-        num(&played, "t0") > 5.0 + 1e-9,
-        "playing advances the time: {}",
-        played["t0"]
+    // Playback in real time, through the DevTools protocol: under
+    // `--virtual-time-budget` the page's timers run ahead of its animation
+    // frames, and on a loaded machine no frame came before the check (CI,
+    // 22 December). Here the page has 30 s of wall time to advance.
+    let url = format!("file://{}#t=5&play", page.display());
+    let mut browser = cdp::Browser::open(&dir, &url, WINDOW);
+    let t = browser.wait_for(
+        "playing to advance the time past 5 s",
+        "window.benchdragon && window.benchdragon.currentTime() > 5.0 + 1e-9 && window.benchdragon.currentTime()",
+        Duration::from_secs(30),
     );
+    let label = browser.eval("document.getElementById('play').textContent");
+    assert_eq!(label, "Pause", "#play starts playback (t = {t})");
+    drop(browser);
     // The head at 5 s as the library has it, to 0.1 mm (the page's resolution).
     let p5 = &closed[10].position[0];
     assert!((h0[0].as_f64().unwrap() - p5.x).abs() < 2e-4 && (h0[1].as_f64().unwrap() - p5.y).abs() < 2e-4);
