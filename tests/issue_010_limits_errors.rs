@@ -160,6 +160,34 @@ fn an_engine_run_past_the_step_cap_is_refused_at_once_naming_engine_step_hz() {
         &["field `engine.step_hz`", "223 boards", "board-steps"],
         &[],
     );
+    // Substeps and multibody chunks multiply the work: at the default 120 Hz
+    // over 300 s the contest's dragon is 8.1e6 board-steps (allowed), but
+    // 1000 substeps (×250, a measured 33 min) and chunks of 223 boards
+    // (×2000, 73 min) are refused before any step, naming the setting.
+    for (setting, field) in [
+        ("substeps: 1000", "field `engine.substeps`"),
+        ("chunk_boards: 223", "field `engine.chunk_boards`"),
+        ("substeps: 1000, chunk_boards: 223", "field `engine.chunk_boards`"),
+    ] {
+        let slow = TINY
+            .replace("end: 10.0", "end: 300.0")
+            .replace("[0.0, 10.0]", "[0.0, 300.0]")
+            .replace("body_count: 3", "body_count: 221")
+            .replace("outputs:", &format!("engine: ({setting}),\n    outputs:"));
+        let slow = write_scene(dir.path(), "slow.ron", &slow);
+        let started = std::time::Instant::now();
+        fails(
+            &["run", s(&slow), "--model", "engine", "--out", s(&out)],
+            &[field, "board-steps of work"],
+            &[],
+        );
+        assert!(
+            started.elapsed() < std::time::Duration::from_secs(20),
+            "{setting}: refused only after {:?}",
+            started.elapsed()
+        );
+    }
+    assert!(!out.exists(), "a refused engine run wrote its folder");
 }
 
 #[test]

@@ -18,7 +18,7 @@ use crate::output::{
     StudyFigures, SweepFigures,
 };
 use crate::path::CompositePath;
-use crate::scene::{engine_steps, Scene, SceneError, Study};
+use crate::scene::{engine_steps, EngineCost, Scene, SceneError, Study};
 use crate::studies::{min_pitch_cancellable, MinPitchOptions, SpeedLimitOptions};
 use crate::units::Second;
 
@@ -185,7 +185,7 @@ fn speed_limit(
     let r = speed_limit_result(scene, path, options, run.cancel)?;
     // The passage's cost, bounded as every engine run's is.
     engine_steps(
-        scene.engine.step_hz,
+        engine_cost(scene),
         r.t_end - options.t_start,
         1,
         scene.dragon.board_count(),
@@ -277,22 +277,32 @@ fn contact(run: &mut EngineRun<'_>, progress: &dyn Fn(f64), report: &mut Report)
 }
 
 /// Refuses an engine run of `scene` past [`MAX_ENGINE_STEPS`] steps or
-/// [`MAX_ENGINE_BOARD_STEPS`] steps × boards (`engine.step_hz` × the time
-/// span). Costs nothing: the command line checks every scene with it before
-/// running any.
+/// [`MAX_ENGINE_BOARD_STEPS`] of work (`engine.step_hz` × the time span ×
+/// the boards, more with more substeps or multibody chunks: see
+/// [`engine_steps`]). A question-3 check runs two coil-ins of
+/// `MIN_PITCH_LEAD` seconds whatever the scene's time span. Costs nothing:
+/// the command line checks every scene with it before running any.
 ///
 /// [`MAX_ENGINE_STEPS`]: crate::scene::MAX_ENGINE_STEPS
 /// [`MAX_ENGINE_BOARD_STEPS`]: crate::scene::MAX_ENGINE_BOARD_STEPS
 pub fn check_engine_cost(scene: &Scene) -> Result<(), SceneError> {
-    // The carriers' forces come from a second run over the samples.
-    let runs = if scene.outputs.loads { 2.0 } else { 1.0 };
-    engine_steps(
-        scene.engine.step_hz,
-        runs * (scene.t_end - scene.times[0]),
-        scene.times.len(),
-        scene.dragon.board_count(),
-    )
-    .map_err(|(field, message)| scene.error(field, message))
+    let span = match &scene.study {
+        Study::MinPitch { .. } => 2.0 * MIN_PITCH_LEAD,
+        // The carriers' forces come from a second run over the samples.
+        _ if scene.outputs.loads => 2.0 * (scene.t_end - scene.times[0]),
+        _ => scene.t_end - scene.times[0],
+    };
+    engine_steps(engine_cost(scene), span, scene.times.len(), scene.dragon.board_count())
+        .map_err(|(field, message)| scene.error(field, message))
+}
+
+/// What bounds the cost of `scene`'s engine runs.
+fn engine_cost(scene: &Scene) -> EngineCost {
+    EngineCost {
+        step_hz: scene.engine.step_hz,
+        substeps: scene.engine.substeps,
+        chunk_boards: scene.engine.chunk_boards,
+    }
 }
 
 /// The engine's states at `times`, reporting each time to `progress`.

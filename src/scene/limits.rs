@@ -41,10 +41,12 @@ pub const MAX_RK4_STEPS: f64 = 1e7;
 /// the time span, plus one per sample), whatever the dragon's size.
 pub const MAX_ENGINE_STEPS: f64 = 1e7;
 
-/// Largest number of engine steps × boards one run may take: an engine
-/// step costs about 0.8 µs of CPU per board (README, "Scaling"), so this
-/// bounds a run to a few minutes (223 boards: 9e5 steps; question 1 at
-/// 120 Hz takes 36,000).
+/// Largest engine work one run may take, in board-steps at the default
+/// four substeps of one-board links: an engine step costs about 0.8 µs of
+/// CPU per board (README, "Scaling"), so this bounds a run to a few
+/// minutes (223 boards: 9e5 steps; question 1 at 120 Hz takes 36,000).
+/// More substeps, and multibody chunks, count as more work: see
+/// [`engine_steps`].
 pub const MAX_ENGINE_BOARD_STEPS: f64 = 2e8;
 
 /// Largest shortening study (question 4's `ratios` × `entry_radii`
@@ -79,23 +81,68 @@ fn at_most(x: f64, limit: f64) -> bool {
     x <= limit
 }
 
-/// The engine run over `span` (s) at `step_hz` with `samples` sample
-/// times and `boards` boards is bounded: at most [`MAX_ENGINE_STEPS`] steps
-/// and [`MAX_ENGINE_BOARD_STEPS`] steps × boards. Costs nothing; checked
-/// before the engine is built.
-pub fn engine_steps(step_hz: f64, span: Second, samples: usize, boards: usize) -> Result<(), Problem> {
+/// Work of one engine step of multibody chunks of `chunk_boards` boards,
+/// against one-board links: an upper bound fitted to the measured costs
+/// (engine CPU of question 1's first 30 s with the error control: 5× at 2
+/// boards, 5.5× at 4, 11.6× at 8, 16× at 16, README "The engine model";
+/// one step of the whole chain as one multibody, 223 boards, 680–1,570×),
+/// `2k + k²/32` for k > 1: 4.1, 8.5, 18, 40 and 1,998.
+fn chunk_work(chunk_boards: usize) -> f64 {
+    if chunk_boards <= 1 {
+        1.0
+    } else {
+        let k = chunk_boards as f64;
+        2.0 * k + k * k / 32.0
+    }
+}
+
+/// What bounds an engine run's cost: the step rate, the substeps per step
+/// and the boards of one multibody chunk (`engine.step_hz`,
+/// `engine.substeps`, `engine.chunk_boards`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EngineCost {
+    /// Steps per second of simulated time (Hz).
+    pub step_hz: f64,
+    /// Solver substeps per step.
+    pub substeps: usize,
+    /// Boards per multibody chunk (1: every board its own body).
+    pub chunk_boards: usize,
+}
+
+/// The engine run over `span` (s) at `cost`'s settings with `samples`
+/// sample times and `boards` boards is bounded: at most
+/// [`MAX_ENGINE_STEPS`] steps and [`MAX_ENGINE_BOARD_STEPS`] of work, the
+/// steps × boards × (substeps / 4, at least 1) × the chunks' factor
+/// (`chunk_work`). Costs nothing; checked before the engine is built.
+pub fn engine_steps(cost: EngineCost, span: Second, samples: usize, boards: usize) -> Result<(), Problem> {
     // Each sample interval is a whole number of steps of at most 1/step_hz.
-    let steps = span * step_hz + samples as f64;
-    let board_steps = steps * boards as f64;
-    if !(at_most(steps, MAX_ENGINE_STEPS) && at_most(board_steps, MAX_ENGINE_BOARD_STEPS)) {
+    let steps = span * cost.step_hz + samples as f64;
+    let substep_work = (cost.substeps as f64 / 4.0).max(1.0);
+    let chunk = chunk_work(cost.chunk_boards);
+    let work = steps * boards as f64 * substep_work * chunk;
+    if !(at_most(steps, MAX_ENGINE_STEPS) && at_most(work, MAX_ENGINE_BOARD_STEPS)) {
+        // The setting to lower is the one that multiplied the work most.
+        let field = if chunk >= substep_work && chunk > 1.0 {
+            "engine.chunk_boards"
+        } else if substep_work > 1.0 {
+            "engine.substeps"
+        } else {
+            "engine.step_hz"
+        };
         return Err((
-            "engine.step_hz",
+            field,
             format!(
-                "{} Hz over the {} s time span is {steps:.3e} engine steps of {boards} boards \
-                 ({board_steps:.3e} board-steps); at most {MAX_ENGINE_STEPS:e} steps and \
-                 {MAX_ENGINE_BOARD_STEPS:e} board-steps: lower engine.step_hz or shorten the time span",
-                readable(step_hz),
-                readable(span)
+                "{} Hz over the {} s time span is {steps:.3e} engine steps of {boards} boards; with {} substeps \
+                 (work ×{}) and chunks of {} boards (work ×{}) that is {work:.3e} board-steps of work, and a run \
+                 may take at most {MAX_ENGINE_STEPS:e} steps and {MAX_ENGINE_BOARD_STEPS:e} board-steps (about \
+                 0.8 µs of CPU each): lower engine.step_hz, engine.substeps or engine.chunk_boards, or shorten \
+                 the time span",
+                readable(cost.step_hz),
+                readable(span),
+                cost.substeps,
+                readable(substep_work),
+                cost.chunk_boards,
+                readable(chunk),
             ),
         ));
     }
