@@ -216,8 +216,13 @@ fn assert_whole(folder: &Path, name: &str) {
     );
 }
 
+/// The temporary folders and records a run left for `s` (not its record
+/// of what it wrote, `.s.files`, which stays).
 fn partials(out: &Path) -> Vec<String> {
-    names(out).into_iter().filter(|n| n.starts_with(".s.")).collect()
+    names(out)
+        .into_iter()
+        .filter(|n| n.starts_with(".s.") && n != ".s.files")
+        .collect()
 }
 
 #[test]
@@ -295,4 +300,24 @@ fn runs_into_one_output_folder_at_the_same_time_take_turns_and_all_succeed() {
         assert_whole(&out.join("s"), "s");
         assert!(partials(&out).is_empty());
     }
+}
+
+#[test]
+fn a_scene_kept_in_the_folder_its_results_would_replace_is_not_deleted() {
+    // A person keeps `ok.ron` and notes in `sc/ok/` and runs it with
+    // `--out sc`: its results would replace `sc/ok/`, scene and all.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sc");
+    let scene = write_scene(&out.join("ok"), "ok.ron", &tiny("ok"));
+    std::fs::write(out.join("ok/notes.csv"), b"mine\n").unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_benchdragon"))
+        .args(["run", scene.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "the run replaced the folder holding its scene");
+    assert!(err.contains("is not a file this tool wrote"), "{err}");
+    assert_eq!(std::fs::read_to_string(&scene).unwrap(), tiny("ok"));
+    assert_eq!(std::fs::read(out.join("ok/notes.csv")).unwrap(), b"mine\n");
+    assert!(!out.join("ok/summary.json").exists());
 }

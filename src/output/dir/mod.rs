@@ -18,7 +18,10 @@
 //!   old one back first).
 //! - **Only what the tool wrote is replaced.** An existing `OUT/<name>` that
 //!   is not a real folder of regular files (a symlink, a file, a folder with
-//!   subfolders) is refused, not replaced.
+//!   subfolders) is refused, not replaced, and so is one holding a file the
+//!   tool did not write there: each file must be named in the record of
+//!   the tool's last write into it, `OUT/.<name>.files`, or be one this run
+//!   writes (`record.rs`).
 //! - **Several reports together.** [`write_reports`] writes every folder's
 //!   temporary copy first and swaps them in only when all are complete; a
 //!   failure before that leaves every old folder as it was.
@@ -36,11 +39,13 @@
 
 mod lock;
 mod names;
+mod record;
 mod swap;
 
 use self::lock::lock;
 pub(crate) use self::names::kind;
 pub use self::names::{check_name, check_out_folder};
+use self::record::{record, recorded};
 use self::swap::{check_replaceable, recover, swap_in};
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -160,9 +165,11 @@ fn write_folders(out: &Path, reports: &[Folder<'_>]) -> Result<Vec<PathBuf>, Out
     check_out_folder(out)?;
     std::fs::create_dir_all(out).map_err(io(out))?;
     let _lock = lock(out, LOCK_WAIT)?;
-    for (name, _) in reports {
+    for (name, files) in reports {
         recover(out, name)?;
-        check_replaceable(&out.join(name))?;
+        let before = recorded(out, name);
+        let ours = |f: &str| files.iter().any(|(n, _)| n == f) || before.iter().any(|n| n == f);
+        check_replaceable(&out.join(name), &ours)?;
     }
     // Every temporary folder complete before any swap; a failure drops
     // (and so removes) them all.
@@ -183,9 +190,11 @@ fn write_folders(out: &Path, reports: &[Folder<'_>]) -> Result<Vec<PathBuf>, Out
     }
     test_pause();
     let mut dirs = Vec::with_capacity(reports.len());
-    for (&(name, _), tmp) in reports.iter().zip(partials) {
+    for (&(name, files), tmp) in reports.iter().zip(partials) {
         let dest = out.join(name);
         swap_in(out, name, tmp, &dest, true)?;
+        let names: Vec<&str> = files.iter().map(|(n, _)| n.as_str()).collect();
+        record(out, name, &names)?;
         dirs.push(dest);
     }
     Ok(dirs)
@@ -270,7 +279,11 @@ mod tests {
             .map(|e| e.unwrap().file_name().into_string().unwrap())
             .collect();
         left.sort();
-        assert_eq!(left, [".benchdragon.lock", ".t.partial-AbC123", "s"]);
+        assert_eq!(left, [".benchdragon.lock", ".s.files", ".t.partial-AbC123", "s"]);
+        assert_eq!(
+            std::fs::read_to_string(out.path().join(".s.files")).unwrap(),
+            "a.txt\nb.txt\n"
+        );
     }
 
     #[cfg(unix)]
@@ -308,8 +321,9 @@ mod tests {
         std::fs::write(tmp.path().join("a.txt"), b"new").unwrap();
         swap_in(out.path(), "s", tmp, &out.path().join("s"), false).unwrap();
         assert_eq!(std::fs::read(out.path().join("s/a.txt")).unwrap(), b"new");
+        // The lock, the record of the first write, the folder.
         let left: Vec<_> = std::fs::read_dir(out.path()).unwrap().collect();
-        assert_eq!(left.len(), 2, "{left:?}");
+        assert_eq!(left.len(), 3, "{left:?}");
     }
 
     #[test]
@@ -323,5 +337,45 @@ mod tests {
         let e = write_report(out.path(), "f", &files("new")).unwrap_err();
         assert!(e.to_string().contains("is a regular file, not an output folder"), "{e}");
         assert_eq!(std::fs::read(out.path().join("f")).unwrap(), b"keep");
+    }
+
+    #[test]
+    fn a_folder_holding_a_file_the_tool_did_not_write_is_not_replaced() {
+        let out = tempfile::tempdir().unwrap();
+        // A person's folder that happens to have the report's name: a scene
+        // and notes in it, beside a file this run writes.
+        std::fs::create_dir(out.path().join("s")).unwrap();
+        std::fs::write(out.path().join("s/a.txt"), b"mine").unwrap();
+        std::fs::write(out.path().join("s/s.ron"), b"Scene()").unwrap();
+        let e = write_report(out.path(), "s", &files("new")).unwrap_err();
+        assert!(e.to_string().contains("s.ron: is not a file this tool wrote"), "{e}");
+        assert_eq!(std::fs::read(out.path().join("s/s.ron")).unwrap(), b"Scene()");
+        assert_eq!(std::fs::read(out.path().join("s/a.txt")).unwrap(), b"mine");
+        // Without the stranger, a folder of this run's own names is taken
+        // as an earlier run's (written before the record existed).
+        std::fs::remove_file(out.path().join("s/s.ron")).unwrap();
+        write_report(out.path(), "s", &files("new")).unwrap();
+        assert_eq!(std::fs::read(out.path().join("s/a.txt")).unwrap(), b"new");
+    }
+
+    #[test]
+    fn files_of_the_last_write_are_replaced_even_when_this_run_writes_fewer() {
+        let out = tempfile::tempdir().unwrap();
+        write_report(out.path(), "s", &files("old")).unwrap();
+        // Fewer outputs this time: b.txt is the tool's, by its record.
+        let fewer = vec![("a.txt".to_string(), b"new".to_vec())];
+        write_report(out.path(), "s", &fewer).unwrap();
+        assert!(!out.path().join("s/b.txt").exists());
+        assert_eq!(std::fs::read_to_string(out.path().join(".s.files")).unwrap(), "a.txt\n");
+        // A file put there afterwards is not.
+        std::fs::write(out.path().join("s/b.txt"), b"mine").unwrap();
+        let e = write_report(out.path(), "s", &fewer).unwrap_err();
+        assert!(e.to_string().contains("b.txt: is not a file this tool wrote"), "{e}");
+        assert_eq!(std::fs::read(out.path().join("s/b.txt")).unwrap(), b"mine");
+        // A stale record left by a killed run is removed.
+        std::fs::write(out.path().join(".s.files-Ab12Cd"), b"x").unwrap();
+        std::fs::remove_file(out.path().join("s/b.txt")).unwrap();
+        write_report(out.path(), "s", &fewer).unwrap();
+        assert!(!out.path().join(".s.files-Ab12Cd").exists());
     }
 }

@@ -71,8 +71,10 @@ fn exchange(_a: &Path, _dest: &Path) -> std::io::Result<bool> {
 }
 
 /// An existing `dest` must be a real folder holding only regular files
-/// (what this tool writes); anything else is refused.
-pub(super) fn check_replaceable(dest: &Path) -> Result<(), OutputError> {
+/// that the tool wrote, as far as it can tell: each named by `ours`
+/// (the record of the last write, or this run's files; see `record.rs`).
+/// Anything else is refused, naming the first entry in the way.
+pub(super) fn check_replaceable(dest: &Path, ours: &dyn Fn(&str) -> bool) -> Result<(), OutputError> {
     let meta = match dest.symlink_metadata() {
         Ok(m) => m,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
@@ -85,15 +87,31 @@ pub(super) fn check_replaceable(dest: &Path) -> Result<(), OutputError> {
     if !meta.is_dir() {
         return Err(not_ours(dest, &format!("is {}, not an output folder", kind(&meta))));
     }
-    for entry in std::fs::read_dir(dest).map_err(io(dest))? {
-        let entry = entry.map_err(io(dest))?;
-        let m = entry.path().symlink_metadata().map_err(io(&entry.path()))?;
+    let mut entries = std::fs::read_dir(dest)
+        .map_err(io(dest))?
+        .map(|e| e.map(|e| e.path()).map_err(io(dest)))
+        .collect::<Result<Vec<_>, _>>()?;
+    // The same entry named whatever order the directory lists them in.
+    entries.sort();
+    for path in entries {
+        let m = path.symlink_metadata().map_err(io(&path))?;
         if !m.is_file() {
             return Err(not_ours(
-                &entry.path(),
+                &path,
                 &format!(
                     "is {}; an output folder holds only regular files, so {} was not written by this tool",
                     kind(&m),
+                    dest.display()
+                ),
+            ));
+        }
+        let file = path.file_name().and_then(|f| f.to_str()).unwrap_or("");
+        if !ours(file) {
+            return Err(not_ours(
+                &path,
+                &format!(
+                    "is not a file this tool wrote into {} (nor one this run writes), so the folder would lose \
+                     it; move it elsewhere, or remove the folder yourself",
                     dest.display()
                 ),
             ));
@@ -103,7 +121,8 @@ pub(super) fn check_replaceable(dest: &Path) -> Result<(), OutputError> {
 }
 
 /// Cleans up after a killed run that wrote `<name>`: removes its
-/// temporary folders `.<name>.partial-*`; an old folder renamed aside
+/// temporary folders `.<name>.partial-*` and record files
+/// `.<name>.files-*`; an old folder renamed aside
 /// (`.<name>.old-*`) is put back if `<name>` is missing, else removed.
 /// Runs under the lock, so no live run owns them.
 pub(super) fn recover(out: &Path, name: &str) -> Result<(), OutputError> {
@@ -116,6 +135,13 @@ pub(super) fn recover(out: &Path, name: &str) -> Result<(), OutputError> {
         let Some(rest) = file.strip_prefix('.').and_then(|f| f.strip_prefix(name)) else {
             continue;
         };
+        if rest.strip_prefix(".files-").is_some_and(is_suffix) {
+            // A record never renamed into place; only a regular file.
+            if entry.path().symlink_metadata().is_ok_and(|m| m.is_file()) {
+                std::fs::remove_file(entry.path()).map_err(io(&entry.path()))?;
+            }
+            continue;
+        }
         let list = if rest.strip_prefix(".partial-").is_some_and(is_suffix) {
             &mut partial
         } else if rest.strip_prefix(".old-").is_some_and(is_suffix) {
