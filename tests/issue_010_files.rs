@@ -321,3 +321,61 @@ fn a_scene_kept_in_the_folder_its_results_would_replace_is_not_deleted() {
     assert_eq!(std::fs::read(out.join("ok/notes.csv")).unwrap(), b"mine\n");
     assert!(!out.join("ok/summary.json").exists());
 }
+
+#[cfg(unix)]
+#[test]
+fn a_fifo_as_a_scene_or_a_speed_profile_is_refused_at_once_and_a_pipe_with_a_writer_is_read() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let fifo = dir.path().join("fifo.ron");
+    assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    let csv = dir.path().join("fifo.csv");
+    assert!(Command::new("mkfifo").arg(&csv).status().unwrap().success());
+    let profiled = tiny("p").replace(
+        "head: (speed: 1.0, start: Turn(16.0))",
+        "head: (start: Turn(16.0), profile: Some(Csv(file: \"fifo.csv\", over: ArcLength)))",
+    );
+    let profiled = write_scene(dir.path(), "p.ron", &profiled);
+    for (scene, needle) in [
+        (
+            &fifo,
+            "fifo.ron: cannot read the scene: it is a FIFO (named pipe), and no scene text came through it",
+        ),
+        (&profiled, "not a regular file"),
+    ] {
+        // Before, opening a FIFO with no writer blocked forever.
+        let mut child = Command::new(env!("CARGO_BIN_EXE_benchdragon"))
+            .args(["run", scene.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"])
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let start = std::time::Instant::now();
+        while child.try_wait().unwrap().is_none() {
+            if start.elapsed() > std::time::Duration::from_secs(30) {
+                child.kill().unwrap();
+                panic!("{}: still waiting after 30 s", scene.display());
+            }
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        let o = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            !o.status.success() && err.contains(needle),
+            "{}: {err}",
+            scene.display()
+        );
+    }
+    assert!(!out.exists());
+    // A pipe with a writer (as `run <(sed … scene.ron)` gives) is read.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_benchdragon"))
+        .args(["run", "/dev/stdin", "--out", out.to_str().unwrap(), "-q"])
+        .stdin(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::io::Write::write_all(child.stdin.as_mut().unwrap(), tiny("piped").as_bytes()).unwrap();
+    drop(child.stdin.take());
+    let o = child.wait_with_output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(out.join("stdin/summary.json").is_file());
+}

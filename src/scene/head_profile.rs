@@ -71,7 +71,7 @@ pub struct ProfileRows {
 
 /// The points of a profile CSV file, with the line of each.
 pub fn read_profile_csv(file: &Path, axis: ProfileAxis) -> Result<ProfileRows, ProfileCsvError> {
-    let f = std::fs::File::open(file).map_err(ProfileCsvError::Io)?;
+    let f = super::source::open_for_reading(file).map_err(ProfileCsvError::Io)?;
     if f.metadata().is_ok_and(|m| !m.is_file()) {
         return Err(ProfileCsvError::Io(std::io::Error::other("it is not a regular file")));
     }
