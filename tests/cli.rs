@@ -345,3 +345,45 @@ fn compare_writes_errors_and_a_plot() {
         assert!(out.join("tiny-compare").join(f).exists(), "{f} missing");
     }
 }
+
+#[test]
+fn render_refuses_a_time_that_run_refuses() {
+    // Question 1's spiral coiled on to 440 s: at 432.875 s handle 1 would
+    // move backwards (run refuses the table); render drew it before.
+    let dir = tempfile::tempdir().unwrap();
+    let scene = TINY
+        .replace("Standard(body_count: 3)", "Standard()")
+        .replace("end: 10.0", "end: 440.0")
+        .replace("[0.0, 10.0]", "[0.0, 430.0]");
+    let scene = write_scene(dir.path(), "tight.ron", &scene);
+    let out = dir.path().join("late.svg");
+    cargo_bin_cmd!("benchdragon")
+        .args([
+            "render",
+            scene.to_str().unwrap(),
+            "--at",
+            "435",
+            "-o",
+            out.to_str().unwrap(),
+        ])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains(
+            "field `path.pitch`: at t = 432.875 s handle 1",
+        ))
+        .stderr(predicate::str::contains("would move backwards"));
+    assert!(!out.exists());
+    // Before the fold the picture is drawn.
+    cargo_bin_cmd!("benchdragon")
+        .args([
+            "render",
+            scene.to_str().unwrap(),
+            "--at",
+            "300",
+            "-o",
+            out.to_str().unwrap(),
+        ])
+        .assert()
+        .success();
+    assert!(out.is_file());
+}

@@ -43,10 +43,23 @@ pub fn head_motion(scene: &Scene) -> HeadMotion {
 }
 
 /// The state of every handle of `scene` at time `t` (s), by the analytic
-/// model.
+/// model, after the checks `run` makes on the way there: the scene's
+/// samples up to `t`, and `t` itself, must be free of jumps and backward
+/// motion ([`check_continuous`]), and the start clear of itself where the
+/// study asks it ([`check_start_clear`]). So no picture shows a motion
+/// that `run` refuses.
 pub fn state_at(scene: &Scene, t: crate::units::Second) -> Result<crate::chain::ChainState, crate::scene::SceneError> {
     let model = crate::analytic::AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head_motion(scene));
-    model.state(t).map_err(|e| model_error(scene, e))
+    let mut times: Vec<f64> = scene.times.iter().copied().filter(|&s| s < t).collect();
+    times.push(t);
+    let mut states = model.trajectory(&times).map_err(|e| model_error(scene, e))?;
+    if let Some(start) = states.first() {
+        check_start_clear(scene, &model, start)?;
+    }
+    check_continuous(scene, &model, &states)?;
+    states
+        .pop()
+        .ok_or_else(|| scene.error("time", "the scene has no samples"))
 }
 
 /// The S-curve's figures (length, radii, centres, tangent points), for a
