@@ -8,8 +8,9 @@ use crate::cancel::CancelToken;
 use crate::numeric::readable;
 use crate::output::{
     animation_html, check_name, check_out_folder, comparison_files, dragon_picture, file_target, human_comparison,
-    human_summary, report_animation, scene_files, summary_json, write_file_atomic, write_report, write_reports,
-    Animation, AnimationModel, DragonPicture, FileOptions, ImageFormat, ReportFolder, DEFAULT_PICTURE_SIZE,
+    human_summary, report_animation, scene_files, summary_json, table_contact_warning, write_file_atomic, write_report,
+    write_reports, Animation, AnimationModel, DragonPicture, FileOptions, ImageFormat, ReportFolder,
+    DEFAULT_PICTURE_SIZE,
 };
 use crate::run::{check_engine_cost, compare_scene, run_analytic, state_at};
 use crate::scene::{load_scene, read_scene_file, Override, Scene};
@@ -80,7 +81,11 @@ pub(super) fn run(
         .map(|(report, files)| (report.scene.clone(), std::mem::take(files)))
         .collect();
     let dirs = write_reports(out, &folders).context("writing the output")?;
-    for ((report, _), dir) in outputs.iter().zip(dirs) {
+    for (((report, _), dir), scene) in outputs.iter().zip(dirs).zip(&loaded) {
+        // A warning, so even with --quiet.
+        if let Some(warning) = table_contact_warning(report, &scene.file) {
+            eprintln!("{warning}");
+        }
         if !quiet {
             eprint!("{}", human_summary(report));
             eprintln!("  written to {}", dir.display());

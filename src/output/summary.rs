@@ -1,11 +1,13 @@
 //! The JSON summary of a run and the human summary table.
 
-use super::Report;
+use super::{Report, TableContact};
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
 
 /// The summary as JSON: `scene`, `study`, `model`, `report` rows and, for a
 /// contact study, `collision_time` (s) and `colliding_boards` (from 1),
+/// for a table of free motion (`Trajectory`, `Turnaround`) `first_contact`
+/// (`{"t": s, "boards": [from 1, from 1], "at_start": bool}` or `null`),
 /// then the study's figures and the engine's, by their names.
 pub fn summary_json(report: &Report) -> Value {
     let mut m = Map::new();
@@ -28,6 +30,18 @@ pub fn summary_json(report: &Report) -> Value {
             }
         }
     }
+    match report.table_contact {
+        TableContact::NotSearched => {}
+        TableContact::Clear => {
+            m.insert("first_contact".into(), Value::Null);
+        }
+        TableContact::Found { time, boards, at_start } => {
+            m.insert(
+                "first_contact".into(),
+                json!({"t": time, "boards": [boards.0 + 1, boards.1 + 1], "at_start": at_start}),
+            );
+        }
+    }
     m.extend(figures(report));
     if let Some(loads) = super::loads_summary(report) {
         m.insert("loads".into(), loads);
@@ -47,6 +61,27 @@ fn figures(report: &Report) -> Map<String, Value> {
         m.insert("head_profile".into(), json!(p));
     }
     m
+}
+
+/// The warning for a table in which boards pass through each other, or
+/// `None` when none do (or the study has no such table): one line naming
+/// `file`, the time and the boards (from 1), for stderr.
+pub fn table_contact_warning(report: &Report, file: &str) -> Option<String> {
+    let TableContact::Found { time, boards, at_start } = report.table_contact else {
+        return None;
+    };
+    let when = if at_start {
+        format!("already overlap at the start, t = {time:.9} s")
+    } else {
+        format!("touch at t = {time:.9} s")
+    };
+    Some(format!(
+        "warning: {file}: boards {} and {} {when} and pass through each other after it: the {} table from then \
+         on is not physically possible (summary.json: first_contact)",
+        boards.0 + 1,
+        boards.1 + 1,
+        report.model
+    ))
 }
 
 /// `value` as a `summary.json` file: pretty JSON, keys in alphabetical

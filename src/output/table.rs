@@ -35,6 +35,30 @@ pub struct ContactReport {
     pub state: ChainState,
 }
 
+/// What the contact search over a table's span found, for the studies
+/// whose table shows the dragon moving freely (`Trajectory`, `Turnaround`):
+/// their tables are written even where boards pass through each other, and
+/// this says so (`summary.json`'s `first_contact`, a warning on stderr).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum TableContact {
+    /// Not searched: the study is not a table of free motion.
+    #[default]
+    NotSearched,
+    /// No two non-neighbour boards touch over the table's span.
+    Clear,
+    /// Two non-neighbour boards first touch at `time` (s), to 1e-11 s.
+    Found {
+        /// Time of first contact (s).
+        time: Second,
+        /// The touching boards, 0-based, front one first (the writers
+        /// number them from 1).
+        boards: (usize, usize),
+        /// Whether they already overlapped at the table's first time (a
+        /// start that `allow_overlap: true` let through).
+        at_start: bool,
+    },
+}
+
 /// The results of one scene.
 #[derive(Clone, Debug)]
 pub struct Report {
@@ -54,6 +78,8 @@ pub struct Report {
     pub rows: Vec<ReportRow>,
     /// First contact, for contact studies.
     pub contact: Option<ContactReport>,
+    /// First contact over the table's span, for tables of free motion.
+    pub table_contact: TableContact,
     /// What the study found beyond the rows, typed.
     pub figures: StudyFigures,
     /// The engine's health figures, for engine runs.

@@ -2,7 +2,7 @@
 //! the report's samples, rows, typed figures and the study's own files and
 //! pictures.
 
-use super::checks::{check_chain, check_continuous, check_start_clear};
+use super::checks::{check_chain, check_continuous, check_start_clear, table_contact};
 use super::errors::{model_error, study_error};
 use super::report::{new_report, rows_at};
 use super::{head_motion, pictures, scurve_figures};
@@ -62,21 +62,29 @@ pub fn run_analytic_cancellable(scene: &Scene, cancel: &CancelToken) -> Result<R
     cancel_point(scene, cancel, &report)?;
     // The chords of every state and the table's continuity, side by side
     // (0.5 and 0.35 ms one after the other on question 1), each failure
-    // reported as when they ran in turn: the first state's chords first.
-    let (chords, continuous) = rayon::join(
+    // reported as when they ran in turn: the first state's chords first;
+    // then whether boards pass through each other in a table of free
+    // motion, beside them.
+    let ((chords, continuous), contact) = rayon::join(
         || {
-            report
-                .states
-                .par_iter()
-                .chain(report.contact.as_ref().map(|c| &c.state))
-                .map(|st| check_chain(scene, st))
-                .find_first(Result::is_err)
-                .unwrap_or(Ok(()))
+            rayon::join(
+                || {
+                    report
+                        .states
+                        .par_iter()
+                        .chain(report.contact.as_ref().map(|c| &c.state))
+                        .map(|st| check_chain(scene, st))
+                        .find_first(Result::is_err)
+                        .unwrap_or(Ok(()))
+                },
+                || check_continuous(scene, &model, &report.states),
+            )
         },
-        || check_continuous(scene, &model, &report.states),
+        || table_contact(scene, &model),
     );
     chords?;
     continuous?;
+    report.table_contact = contact?;
     if scene.outputs.loads {
         super::loads::analytic_loads(&model, &mut report);
     }

@@ -1,10 +1,14 @@
 //! The checks every run makes before it reports: a start clear of itself,
-//! a table without jumps, and every chord at its board's spacing.
+//! a table without jumps, every chord at its board's spacing, and, for a
+//! table of free motion, whether boards pass through each other in it.
 
 use super::errors::{continuity_error, model_error};
-use crate::analytic::{check_continuity, first_overlap, AnalyticModel, ContinuityOptions, ModelError};
+use crate::analytic::{
+    check_continuity, first_contact, first_overlap, AnalyticModel, ContactOptions, ContinuityOptions, ModelError,
+};
 use crate::chain::{ChainError, ChainState};
-use crate::scene::{Scene, SceneError};
+use crate::output::TableContact;
+use crate::scene::{Scene, SceneError, Study};
 
 /// Refuses a table in which a handle jumps along the path, moves backwards
 /// or has a speed that is not finite ([`check_continuity`]), naming the
@@ -112,4 +116,29 @@ pub fn check_chain(scene: &Scene, st: &ChainState) -> Result<(), SceneError> {
         }
     }
     Ok(())
+}
+
+/// The first contact between non-neighbour boards over the table's span
+/// (`scene.times[0]` to `scene.t_end`), by the exact search of the
+/// `FirstContact` study ([`first_contact`], the time to 1e-11 s), for the
+/// studies whose table shows free motion; [`TableContact::NotSearched`]
+/// for the others. A table past a contact is still written (the boards
+/// pass through each other there); this is what says so.
+pub fn table_contact(scene: &Scene, model: &AnalyticModel<'_>) -> Result<TableContact, SceneError> {
+    if !matches!(scene.study, Study::Trajectory { .. } | Study::Turnaround { .. }) {
+        return Ok(TableContact::NotSearched);
+    }
+    let opts = ContactOptions {
+        t_start: scene.times[0],
+        t_end: scene.t_end,
+        ..ContactOptions::default()
+    };
+    Ok(match first_contact(model, opts).map_err(|e| model_error(scene, e))? {
+        None => TableContact::Clear,
+        Some(c) => TableContact::Found {
+            time: c.time,
+            boards: c.boards,
+            at_start: c.at_start,
+        },
+    })
 }

@@ -4,7 +4,7 @@
 //! step.
 
 use super::analytic::speed_limit_result;
-use super::checks::{check_continuous, check_start_clear};
+use super::checks::{check_continuous, check_start_clear, table_contact};
 use super::errors::{engine_error, model_error, study_error};
 use super::head_motion;
 use super::loads::{check_engine_loads, engine_loads};
@@ -235,6 +235,9 @@ fn trajectory(
     // before the engine stops on a joint gap.
     let table = model.trajectory(&scene.times).map_err(|e| model_error(scene, e))?;
     check_continuous(scene, &model, &table)?;
+    // Whether boards pass through each other, from the analytic model of
+    // the same motion (the engine follows it to 4.3e-6 m on question 1).
+    report.table_contact = table_contact(scene, &model)?;
     let mut engine = run.new_engine()?;
     report.states = run_sampled(&mut engine, &scene.times, progress).map_err(|e| engine_error(scene, e))?;
     run.figures.note(&engine);

@@ -15,6 +15,7 @@ pub fn new_report(scene: &Scene, model: &'static str) -> Report {
         states: Vec::new(),
         rows: Vec::new(),
         contact: None,
+        table_contact: crate::output::TableContact::NotSearched,
         figures: StudyFigures::None,
         engine: None,
         extra_files: Vec::new(),

@@ -304,6 +304,7 @@ pub(crate) mod test_support {
             states,
             rows: Vec::new(),
             contact: None,
+            table_contact: Default::default(),
             figures: crate::output::StudyFigures::None,
             engine: None,
             extra_files: Vec::new(),
