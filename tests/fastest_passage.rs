@@ -437,3 +437,89 @@ fn the_shipped_run_scene_driven_by_the_profile_keeps_every_handle_under_the_limi
     assert!(worst <= LIMIT + 1e-9 && worst > 1.99, "{worst}");
     assert!(head_end > 99.9 && head_end < 100.0, "{head_end}");
 }
+
+/// The options a scene's `study` line checks to (the q5 scene's path).
+fn scene_options(study: &str) -> PassageOptions {
+    match scene_with(study).unwrap().study {
+        benchdragon::scene::Study::FastestPassage { options } => options,
+        _ => unreachable!(),
+    }
+}
+
+#[test]
+fn an_acceleration_limit_below_the_rounding_floor_is_refused_and_one_above_keeps_the_closed_form() {
+    // At 1e-20 m/s² a ramp's v² = 1 + 2a·s rounds to 1 everywhere and its
+    // time (√u₁ − √u₀)/a came out 0 s for a 20 s passage (exit 0).
+    for a in ["1e-20", "1e-13", "1e-6"] {
+        let study =
+            format!("FastestPassage(from: -10.0, to: 10.0, head_accel_limit: Some({a}), start_speed: Some(1.0), end_speed: Some(1.0))");
+        let e = scene_with(&study).unwrap_err().to_string();
+        assert!(
+            e.contains("study.head_accel_limit") && e.contains("8.882e-5"),
+            "{a}: {e}"
+        );
+        let lib = fastest_passage(
+            &DragonSpec::contest(),
+            &crate_path(),
+            &PassageOptions {
+                from: -10.0,
+                to: 10.0,
+                head_accel_limit: Some(a.parse().unwrap()),
+                start_speed: Some(1.0),
+                end_speed: Some(1.0),
+                coil_in_end: Some(0.0),
+                ..PassageOptions::default()
+            },
+        );
+        assert!(lib.unwrap_err().to_string().contains("head_accel_limit"), "{a}");
+    }
+    // Just above the floor: from 1 m/s the curve (≥ 1.8 m/s here) is never
+    // reached, so the head speeds up to the middle and brakes back:
+    // T = 2·(√(1 + 2a·10) − 1)/a.
+    let a: f64 = 1e-4;
+    let opts = scene_options(&format!(
+        "FastestPassage(from: -10.0, to: 10.0, head_accel_limit: Some({a}), start_speed: Some(1.0), end_speed: Some(1.0))"
+    ));
+    let r = fastest_passage(&DragonSpec::contest(), &crate_path(), &opts).unwrap();
+    let exact = 2.0 * ((1.0 + 2.0 * a * 10.0).sqrt() - 1.0) / a;
+    println!("a = {a}: {} s, closed form {exact} s", r.min_passage_time);
+    assert!(
+        (r.min_passage_time - exact).abs() < 1e-9,
+        "{} vs {exact}",
+        r.min_passage_time
+    );
+}
+
+#[test]
+fn a_grid_coarser_than_the_kinks_is_refused_and_the_coarsest_allowed_finds_the_reference_peak() {
+    // grid_step 10 m on a 20 m passage: 10.0 s instead of 10.035 s and a
+    // constant speed of 1.967 m/s at which handle 1 exceeds 2 m/s.
+    for step in ["10.0", "8.0", "0.41"] {
+        let e = scene_with(&format!("FastestPassage(from: -10.0, to: 10.0, grid_step: {step})"))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("study.grid_step") && e.contains("0.2750"), "{step}: {e}");
+    }
+    // The coarsest step the scene accepts (a sixth of the 1.65 m spacing)
+    // against the independent reference's largest ratio on a 5 mm grid.
+    let opts = scene_options("FastestPassage(from: -10.0, to: 10.0, grid_step: 0.275)");
+    let r = fastest_passage(&DragonSpec::contest(), &crate_path(), &opts).unwrap();
+    let path = ref_path();
+    let n = 4000;
+    let ref_peak = (0..=n)
+        .into_par_iter()
+        .map(|k| ref_ratio(&path, -10.0 + 20.0 * k as f64 / n as f64))
+        .reduce(|| 0.0, f64::max);
+    println!("peak ratio {} (reference {ref_peak})", r.peak_ratio);
+    // The 5 mm grid lies under the true peak by at most curvature × h²/8.
+    assert!(
+        r.peak_ratio >= ref_peak - 1e-12 && r.peak_ratio - ref_peak < 1e-5,
+        "{} vs {ref_peak}",
+        r.peak_ratio
+    );
+    assert!(
+        (r.constant_speed - LIMIT / ref_peak).abs() < 1e-5,
+        "{}",
+        r.constant_speed
+    );
+}

@@ -38,6 +38,17 @@ pub use super::passage_profile::Segment as PassageSegment;
 /// (to − from) / this).
 pub const MAX_SAMPLES: usize = 1_000_000;
 
+/// The smallest usable `head_accel_limit` (m/s²) for head speeds up to
+/// `v_max` (m/s) and the time tolerance `time_tol` (s). A ramp's time is
+/// (√u₁ − √u₀)/a with u = v² known to a rounding of about ε·v², so √u₁ −
+/// √u₀ carries an error of about 2ε·v and the time one of 2ε·v/a seconds;
+/// below this floor that error passes `time_tol`, the accuracy the curve's
+/// quadrature is held to (at a = 1e-20 m/s² and 1 m/s, u₁ = u₀ exactly and
+/// a 20 s ramp took 0 s).
+pub fn min_head_accel_limit(v_max: MeterPerSecond, time_tol: Second) -> f64 {
+    2.0 * f64::EPSILON * v_max / time_tol
+}
+
 /// Settings of [`fastest_passage`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PassageOptions {
@@ -221,6 +232,23 @@ fn check_options(opts: &PassageOptions, path: &dyn Path) -> Result<(), StudyErro
             if !positive(x) {
                 return bad(field, format!("{x} must be > 0"));
             }
+        }
+    }
+    if let (Some(a), true) = (opts.head_accel_limit, positive(opts.time_tol)) {
+        // Every head speed is at most the handle limit (the head is handle 0).
+        let v_max = opts
+            .head_speed_limit
+            .map_or(opts.speed_limit, |h| h.min(opts.speed_limit));
+        let floor = min_head_accel_limit(v_max, opts.time_tol);
+        if a < floor {
+            return bad(
+                "head_accel_limit",
+                format!(
+                    "{a} m/s² is below {floor:.3e} m/s², where a ramp's time at {v_max} m/s loses more than \
+                     the time tolerance {} s to rounding",
+                    opts.time_tol
+                ),
+            );
         }
     }
     for (field, x) in [("start_speed", opts.start_speed), ("end_speed", opts.end_speed)] {

@@ -23,7 +23,8 @@ pub mod turnaround_design;
 
 pub use self::clearance::{window_clearance, ClearanceOptions, WindowClearance};
 pub use self::fastest_passage::{
-    fastest_passage, Bound, PassageCuts, PassageOptions, PassageResult, PassageSegment, ProfilePoint,
+    fastest_passage, min_head_accel_limit, Bound, PassageCuts, PassageOptions, PassageResult, PassageSegment,
+    ProfilePoint,
 };
 pub use self::min_pitch::{
     coil_in_clearance, coil_in_clearance_cancellable, min_pitch, min_pitch_cancellable, Clearance, MinPitchOptions,

@@ -8,12 +8,27 @@ use crate::path::{CompositePath, SCurve};
 use crate::scene::checked::{SceneError, Study, TurnaroundPath};
 use crate::scene::config::{HeadStart, PathConfig, SceneConfig, StudyConfig};
 use crate::scene::limits::{MAX_PASSAGE_WORK, MAX_SHORTENING_WORK};
-use crate::studies::{MinPitchOptions, PassageOptions, ShorteningOptions, SpeedLimitOptions};
+use crate::studies::{min_head_accel_limit, MinPitchOptions, PassageOptions, ShorteningOptions, SpeedLimitOptions};
 
 /// Most grid samples of a `FastestPassage` study: each solves the chain, so
 /// 100,000 (a 200 m passage at 2 mm) bounds its time to about a minute.
 const FASTEST_PASSAGE_MAX_SAMPLES: usize = 100_000;
 use std::sync::Arc;
+
+/// The coarsest `FastestPassage` grid step (m) for `dragon`: a sixth of
+/// its shortest handle spacing. The limit curve kinks about twice per
+/// handle spacing of head travel (the binding handle steps back one handle,
+/// and a handle crosses a joint of the path), and the cuts and the peak's
+/// refinement find a kink or a maximum only between grid samples that see
+/// its handle near the top: three samples per half spacing. This is a
+/// necessary bound, measured rather than proven: on question 4's passage
+/// (spacing 1.65 m, bound 0.275 m) every step from 0.1 to 0.40 m gives the
+/// same answers to 1e-13 s, while 0.41, 0.55 and 0.8 m miss the peak or
+/// kinks (peak ratio 1.5578 instead of 1.6048, time 103.123 s instead of
+/// 103.129 s), and on a 20 m passage 10 m gave 10.0 s instead of 10.035 s.
+pub(crate) fn max_passage_grid_step(dragon: &DragonSpec) -> f64 {
+    dragon.spacings().iter().copied().fold(f64::INFINITY, f64::min) / 6.0
+}
 
 impl Checker<'_> {
     /// The study of `c`, on its S-curve (`scurve`, `turnaround`) when the
@@ -127,6 +142,20 @@ impl Checker<'_> {
         };
         let head_speed_limit = positive("study.head_speed_limit", head_speed_limit, "m/s")?;
         let head_accel_limit = positive("study.head_accel_limit", head_accel_limit, "m/s²")?;
+        if let Some(a) = head_accel_limit {
+            let v_max = head_speed_limit.map_or(limit, |h| h.min(limit));
+            let time_tol = PassageOptions::default().time_tol;
+            let floor = min_head_accel_limit(v_max, time_tol);
+            self.num(
+                "study.head_accel_limit",
+                a,
+                a >= floor,
+                &format!(
+                    "must be ≥ {floor:.3e} m/s²: below, a ramp's time (√u₁ − √u₀)/a at up to {v_max} m/s \
+                     loses more than the time tolerance {time_tol:e} s to rounding"
+                ),
+            )?;
+        }
         let speed = |field: &str, x: Option<f64>| -> Result<Option<f64>, SceneError> {
             if x.is_some() && head_accel_limit.is_none() {
                 return Err(self.err(field, "a start or end speed needs study.head_accel_limit"));
@@ -136,6 +165,17 @@ impl Checker<'_> {
         let start_speed = speed("study.start_speed", start_speed)?;
         let end_speed = speed("study.end_speed", end_speed)?;
         let step = self.num("study.grid_step", grid_step, grid_step > 0.0, "must be > 0 m")?;
+        let max_step = max_passage_grid_step(dragon);
+        self.num(
+            "study.grid_step",
+            step,
+            step <= max_step,
+            &format!(
+                "must be ≤ {max_step:.4} m, a sixth of this dragon's shortest handle spacing: the limit curve \
+                 kinks about twice per handle spacing (the binding handle steps back, a handle crosses a joint) \
+                 and the kinks and the peak are found only where three grid samples see each"
+            ),
+        )?;
         if (to - from) / step > FASTEST_PASSAGE_MAX_SAMPLES as f64 {
             return Err(self.err(
                 "study.grid_step",
