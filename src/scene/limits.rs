@@ -164,6 +164,46 @@ pub(crate) fn xlsx_columns(samples: usize) -> Result<(), Problem> {
     Ok(())
 }
 
+/// Most cells of a trajectory workbook (3 rows per handle, a column per
+/// sample): ten times question 1's 202,272. The writer holds every cell
+/// until it saves, about 200 bytes each (597 bodies × 16,383 samples,
+/// 29 million cells, peaked at 6 GB); at this cap a run peaked at 472 MB.
+pub const MAX_XLSX_CELLS: usize = 2_000_000;
+
+/// A trajectory workbook holds at most [`MAX_XLSX_CELLS`] cells.
+pub(crate) fn xlsx_cells(samples: usize, handles: usize) -> Result<(), Problem> {
+    let cells = 3 * handles as u128 * samples as u128;
+    if cells > MAX_XLSX_CELLS as u128 {
+        return Err((
+            "outputs.xlsx",
+            format!(
+                "{samples} samples × {handles} handles need {cells} workbook cells (3 rows per handle), above \
+                 the limit of {MAX_XLSX_CELLS} (about 200 bytes of memory each while it is written); use a larger \
+                 time.step, a shorter span or a smaller dragon, or drop the workbook and keep trajectory.csv"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Most report times × handles of a study: the samples' cap,
+/// [`MAX_TABLE_CELLS`](super::validate::MAX_TABLE_CELLS) (200,000 report
+/// times of 224 handles took 3.0 GB; 44,642 at the cap, 677 MB).
+pub(crate) fn report_times(times: usize, handles: usize) -> Result<(), Problem> {
+    let cap = super::validate::MAX_TABLE_CELLS;
+    if times as u128 * handles as u128 > cap as u128 {
+        return Err((
+            "study.report_times",
+            format!(
+                "{times} report times × {handles} handles exceeds the limit of {cap} table cells \
+                 (at most {} report times with this dragon)",
+                cap / handles.max(1)
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// The S-curve of a turnaround path exists and is of the circle's size.
 ///
 /// At the entry point (radius r, polar angle θ = 2π·r/p on the coil-in

@@ -109,7 +109,7 @@ impl Checker<'_> {
         if head_profile.is_some() {
             self.profile_study(&study)?;
         }
-        self.outputs(&c.outputs, times.len())?;
+        self.outputs(&c.outputs, times.len(), dragon.handle_count())?;
         let engine = self.engine(&c.engine, dragon.board_count())?;
         let stem = FsPath::new(self.file)
             .file_stem()
@@ -161,7 +161,7 @@ impl Checker<'_> {
 
     /// The `outputs` section: a plain workbook stem, within the workbook's
     /// columns for `samples` samples, and decimals a double holds.
-    fn outputs(&self, o: &OutputConfig, samples: usize) -> Result<(), SceneError> {
+    fn outputs(&self, o: &OutputConfig, samples: usize, handles: usize) -> Result<(), SceneError> {
         if let Some(x) = &o.xlsx {
             if x.is_empty() || x.contains(['/', '\\']) || x.starts_with('.') {
                 return Err(self.err(
@@ -170,6 +170,7 @@ impl Checker<'_> {
                 ));
             }
             self.limit(limits::xlsx_columns(samples))?;
+            self.limit(limits::xlsx_cells(samples, handles))?;
         }
         if let Some(d) = o.xlsx_decimals {
             if d > limits::MAX_XLSX_DECIMALS {
@@ -228,7 +229,8 @@ impl Checker<'_> {
     /// Every report time lies in the time span; returned sorted, each
     /// once (times within 1e-9 s of each other are one). Times between
     /// samples are kept: the models place the chain at any time.
-    fn report_times(&self, times: &[f64], start: f64, end: f64) -> Result<Vec<f64>, SceneError> {
+    fn report_times(&self, times: &[f64], start: f64, end: f64, handles: usize) -> Result<Vec<f64>, SceneError> {
+        self.limit(limits::report_times(times.len(), handles))?;
         for &rt in times {
             self.num(
                 "study.report_times",

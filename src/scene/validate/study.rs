@@ -47,7 +47,7 @@ impl Checker<'_> {
                 report_handles,
                 allow_overlap,
             } => Study::Trajectory {
-                report_times: self.report_times(report_times, span.0, span.1)?,
+                report_times: self.report_times(report_times, span.0, span.1, dragon.handle_count())?,
                 report_handles: self.handles(dragon, report_handles)?,
                 allow_overlap: *allow_overlap,
             },
@@ -235,6 +235,18 @@ impl Checker<'_> {
                 format!("handle {bad} does not exist: the dragon has handles 0..={}", n - 1),
             ));
         }
+        // Each handle at most once, so the list is at most the dragon's
+        // handle count long (1,000,000 repeats took 3.9 GB and wrote a 332 MB
+        // summary.json).
+        let mut seen = vec![false; n];
+        for &h in &list {
+            if std::mem::replace(&mut seen[h], true) {
+                return Err(self.err(
+                    "study.report_handles",
+                    format!("handle {h} is listed twice: each handle at most once (at most {n} handles)"),
+                ));
+            }
+        }
         Ok(list)
     }
 
@@ -294,7 +306,7 @@ impl Checker<'_> {
         allow_overlap: bool,
         span: (f64, f64),
     ) -> Result<Study, SceneError> {
-        let report_times = self.report_times(report_times, span.0, span.1)?;
+        let report_times = self.report_times(report_times, span.0, span.1, dragon.handle_count())?;
         for &k in ratios {
             self.ratio("study.ratios", k)?;
         }
