@@ -14,6 +14,13 @@
 //! can leave stale distances, is turned off while a contact is searched.
 //! Board colliders are in no solver group, so contacts are detected and
 //! reported but never push the boards apart.
+//!
+//! A pair already touching when the search starts has no reading apart to
+//! interpolate from: the first step's readings describe the starting poses,
+//! so a pair alarmed then with a non-positive distance is the contact, at the
+//! search's start (the deepest such pair, then the smallest indices, as the
+//! analytic model picks it). Before, such a pair was watched and never
+//! crossed zero, and the search went on to a later contact or none.
 
 use super::world::ChainWorld;
 use crate::units::{Meter, Second};
@@ -35,6 +42,10 @@ pub struct EngineContact {
     pub t_touching: Second,
     /// Contact distance (m) at `t_touching` (zero or negative).
     pub dist_touching: Meter,
+    /// The boards already touched when the search started: `time`,
+    /// `t_apart` and `t_touching` are the start, and `dist_apart` is
+    /// `dist_touching` (there was no reading apart).
+    pub at_start: bool,
 }
 
 /// Collects the board pairs whose `Started` events rapier reports.
@@ -112,13 +123,20 @@ pub(crate) fn pair_distance(cw: &ChainWorld, a: usize, b: usize) -> Option<Meter
 impl ContactWatch {
     /// Records the readings after the step that started at `t_before` (s):
     /// adds newly alarmed pairs, and returns the earliest zero crossing among
-    /// the watched pairs, if any crossed.
+    /// the watched pairs, if any crossed. On the search's `first` step, a
+    /// pair already touching is the contact, at `t_before`.
     pub fn after_step(
         &mut self,
         cw: &ChainWorld,
         started: &[(usize, usize)],
         t_before: Second,
+        first: bool,
     ) -> Option<EngineContact> {
+        if first {
+            if let Some(c) = touching_at_start(cw, started, t_before) {
+                return Some(c);
+            }
+        }
         for &boards in started {
             if boards.1 >= boards.0 + 2 && !self.pairs.iter().any(|w| w.boards == boards) {
                 self.pairs.push(Watched { boards, last: None });
@@ -140,6 +158,7 @@ impl ContactWatch {
                         dist_apart: d0,
                         t_touching: t_before,
                         dist_touching: d,
+                        at_start: false,
                     });
                 }
             }
@@ -147,6 +166,29 @@ impl ContactWatch {
         }
         best
     }
+}
+
+/// The deepest pair of non-neighbours among `started` touching in the
+/// readings of the poses at `t_start` (s), the smallest indices on a tie.
+fn touching_at_start(cw: &ChainWorld, started: &[(usize, usize)], t_start: Second) -> Option<EngineContact> {
+    let mut best: Option<((usize, usize), Meter)> = None;
+    for &boards in started.iter().filter(|b| b.1 >= b.0 + 2) {
+        let Some(d) = pair_distance(cw, boards.0, boards.1).filter(|&d| d <= 0.0) else {
+            continue;
+        };
+        if best.is_none_or(|(b, bd)| d.total_cmp(&bd).then(boards.cmp(&b)).is_lt()) {
+            best = Some((boards, d));
+        }
+    }
+    best.map(|(boards, d)| EngineContact {
+        time: t_start,
+        boards,
+        t_apart: t_start,
+        dist_apart: d,
+        t_touching: t_start,
+        dist_touching: d,
+        at_start: true,
+    })
 }
 
 #[cfg(test)]

@@ -258,7 +258,8 @@ impl<'a> EngineModel<'a> {
     /// or `t_end` (s) is reached. Collision events raise the alarm; the
     /// contact-manifold distance of each alarmed pair, stamped with the time
     /// before the step that computed it, is interpolated to its zero (see
-    /// `contacts.rs`). Returns `None` if no contact happens by `t_end`.
+    /// `contacts.rs`). Boards already touching at the start are the contact,
+    /// at the start. Returns `None` if no contact happens by `t_end`.
     ///
     /// On return the model stands one step past the reading that showed the
     /// overlap; for the state at the contact time, run a fresh model to
@@ -275,6 +276,7 @@ impl<'a> EngineModel<'a> {
         let mut watch = ContactWatch::default();
         let mut found = None;
         let mut result = Ok(());
+        let t_search = self.t;
         while self.t < t_end {
             let t_before = self.t;
             let t_next = (t_before + dt).min(t_end);
@@ -282,7 +284,8 @@ impl<'a> EngineModel<'a> {
                 result = Err(e);
                 break;
             }
-            if let Some(c) = watch.after_step(&self.cw, &events.take(), t_before) {
+            let first = t_before == t_search;
+            if let Some(c) = watch.after_step(&self.cw, &events.take(), t_before, first) {
                 found = Some(c);
                 break;
             }
