@@ -7,10 +7,10 @@ use super::{FileFlags, Model};
 use crate::cancel::CancelToken;
 use crate::numeric::readable;
 use crate::output::{
-    animation_html, check_name, check_out_folder, comparison_files, dragon_picture, file_target, human_comparison,
-    human_summary, report_animation, scene_files, summary_json, table_contact_warning, write_file_atomic, write_report,
-    write_reports, Animation, AnimationModel, DragonPicture, FileOptions, ImageFormat, ReportFolder,
-    DEFAULT_PICTURE_SIZE,
+    animation_html, check_name, check_out_folder, comparison_files, contact_disagreement, dragon_picture, file_target,
+    human_comparison, human_summary, report_animation, scene_files, summary_json, table_contact_warning,
+    write_file_atomic, write_report, write_reports, Animation, AnimationModel, DragonPicture, FileOptions, ImageFormat,
+    ReportFolder, DEFAULT_PICTURE_SIZE,
 };
 use crate::run::{check_engine_cost, compare_scene, run_analytic, state_at};
 use crate::scene::{load_scene, read_scene_file, Override, Scene};
@@ -112,6 +112,10 @@ pub(super) fn compare(scene: &Path, out: &Path, json: bool, quiet: bool) -> anyh
     let dir = write_report(out, &name, &files).context("writing the output")?;
     if !quiet {
         eprintln!("{}\n  written to {}", human_comparison(&c.summary), dir.display());
+    }
+    // Said even with --quiet: the two answers to question 2 differ.
+    if let Some(warning) = contact_disagreement(&c.summary) {
+        eprintln!("{warning}");
     }
     if json {
         println!("{}", serde_json::json!(c.summary));

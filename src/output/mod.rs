@@ -25,7 +25,9 @@ pub use self::animate::{
     animation_html, page_data, report_animation, AnimateError, Animation, AnimationContact, AnimationModel,
     DEFAULT_MAX_FRAMES,
 };
-pub use self::comparison::{comparison_files, human_comparison, ComparePitchCheck, CompareSummary, CompareSweeps};
+pub use self::comparison::{
+    comparison_files, contact_disagreement, human_comparison, ComparePitchCheck, CompareSummary, CompareSweeps,
+};
 pub use self::config::{Labels, OutputConfig};
 pub use self::csv::trajectory_csv;
 pub use self::design_front::{design_front_csv, DesignRow, DESIGN_FRONT_HEADER};

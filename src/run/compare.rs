@@ -52,13 +52,14 @@ pub fn compare_runs(scene: &Scene, analytic: Report, engine: Report, figures: En
         StudyFigures::EngineMaxHeadSpeed(f) => Some(f),
         _ => None,
     };
+    let compared = !c.per_time.is_empty();
     let summary = CompareSummary {
         scene: scene.stem.clone(),
         study: scene.study.kind(),
         samples: c.per_time.len(),
-        max_position_error: c.max_position_error,
-        rms_position_error: c.rms_position_error,
-        max_speed_error: c.max_speed_error,
+        max_position_error: compared.then_some(c.max_position_error),
+        rms_position_error: compared.then_some(c.rms_position_error),
+        max_speed_error: compared.then_some(c.max_speed_error),
         max_position_error_at: c.worst_position.and_then(|r| locate(path, &a, &r, r.position_error)),
         max_speed_error_at: c.worst_speed.and_then(|r| locate(path, &a, &r, r.speed_error.abs())),
         engine_sweeps: CompareSweeps {
