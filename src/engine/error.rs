@@ -53,8 +53,9 @@ pub enum EngineError {
     },
     /// Two boards came apart at their shared handle.
     #[error(
-        "at t = {t:.6} s the joint at handle {handle} (rear of board {board}) is {separation:.3e} m apart, \
-         above the tolerance {tolerance:.3e} m"
+        "at t = {t:.6} s the joint at handle {handle} ({hole}) is {separation:.3e} m apart, \
+         above the tolerance {tolerance:.3e} m",
+        hole = joint_hole(*.handle, *.board)
     )]
     JointSeparation {
         /// Time (s).
@@ -95,10 +96,64 @@ pub enum EngineError {
         /// Which figure: "position", "angle", "velocity".
         figure: &'static str,
     },
+    /// Question 3's engine check at a pitch whose coil-in starts with the
+    /// head already inside the turnaround circle: there is nothing to check.
+    #[error(
+        "at pitch {pitch} m the head starts at radius {start_radius:.6} m, inside the turnaround circle \
+         (radius {circle_radius} m): the engine has no coil-in to check; start the head further out"
+    )]
+    StartsInsideCircle {
+        /// The pitch (m).
+        pitch: Meter,
+        /// The head's radius at the start (m).
+        start_radius: Meter,
+        /// The circle's radius (m).
+        circle_radius: Meter,
+    },
     /// The run's [`CancelToken`](crate::cancel::CancelToken) was cancelled.
     #[error("cancelled at t = {t:.6} s")]
     Cancelled {
         /// Time (s) reached.
         t: Second,
     },
+}
+
+/// Which hole a joint gap is measured at: handle 0 is board 0's front hole
+/// on the head's carrier, handle `i > 0` the rear hole of board `i − 1`
+/// against the front hole of board `i`.
+fn joint_hole(handle: usize, board: usize) -> String {
+    if handle == 0 {
+        format!("front hole of board {board}, on the head's carrier")
+    } else {
+        format!("rear of board {board}")
+    }
+}
+
+#[cfg(test)]
+mod test {
+    use super::EngineError;
+
+    /// Handle 0 is board 0's front hole (`ChainWorld::handle_anchor`), not
+    /// a rear one.
+    #[test]
+    fn a_gap_at_handle_0_names_the_front_hole() {
+        let e = EngineError::JointSeparation {
+            t: 1.0,
+            board: 0,
+            handle: 0,
+            separation: 1e-3,
+            tolerance: 1e-4,
+        };
+        let m = e.to_string();
+        assert!(m.contains("front hole of board 0"), "{m}");
+        assert!(!m.contains("rear"), "{m}");
+        let e = EngineError::JointSeparation {
+            t: 1.0,
+            board: 2,
+            handle: 3,
+            separation: 1e-3,
+            tolerance: 1e-4,
+        };
+        assert!(e.to_string().contains("handle 3 (rear of board 2)"), "{e}");
+    }
 }

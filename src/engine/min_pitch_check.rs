@@ -10,7 +10,7 @@
 //! study finds the critical contact 4.6 s before the circle at the minimum
 //! pitch, so a lead of 20 s covers it.
 
-use super::{EngineContact, EngineError, EngineModel, EngineSettings};
+use super::{EngineContact, EngineError, EngineModel, EngineSettings, SweepStats};
 use crate::cancel::CancelToken;
 use crate::dragon::DragonSpec;
 use crate::motion::{HeadMotion, HeadSpec};
@@ -26,11 +26,20 @@ pub struct PitchCheck {
     pub t_circle: Second,
     /// The first contact before then, if any.
     pub contact: Option<EngineContact>,
+    /// Engine steps the search took.
+    pub steps: u64,
+    /// Largest joint gap (m) seen in the search.
+    pub max_joint_gap: Meter,
+    /// Largest distance (m) of a handle from the path in the search.
+    pub max_path_distance: Meter,
+    /// How the search used rapier's sweeps.
+    pub sweeps: SweepStats,
 }
 
 /// Coils `dragon` in on a spiral of `pitch` (m) from polar angle
 /// `start_theta` (rad) at `speed` (m/s) and searches, from `lead` (s) before
 /// the head reaches `circle_radius` (m) until it does, for a contact.
+/// A head that starts inside the circle is [`EngineError::StartsInsideCircle`].
 pub fn check_pitch(
     dragon: &DragonSpec,
     pitch: Meter,
@@ -72,6 +81,13 @@ pub fn check_pitch_cancellable(
     let q0 = path.q_of_theta(start_theta);
     let q_circle = path.q_of_theta(circle_radius / path.b());
     let t_circle = (path.s_of_q(q_circle) - path.s_of_q(q0)) / speed;
+    if !(t_circle > 0.0) {
+        return Err(EngineError::StartsInsideCircle {
+            pitch,
+            start_radius: path.b() * start_theta,
+            circle_radius,
+        });
+    }
     let head = HeadMotion::new(&path, HeadSpec::closed_form(q0, speed));
     let t_start = (t_circle - lead).max(0.0);
     let mut model = EngineModel::new(&path, dragon, head, settings, t_start)?.with_cancel(cancel.clone());
@@ -80,5 +96,9 @@ pub fn check_pitch_cancellable(
         pitch,
         t_circle,
         contact,
+        steps: model.steps(),
+        max_joint_gap: model.max_joint_gap(),
+        max_path_distance: model.max_path_distance(),
+        sweeps: model.sweep_stats(),
     })
 }

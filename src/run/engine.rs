@@ -46,10 +46,20 @@ pub struct EngineFigures {
 impl EngineFigures {
     /// Adds what `m` has done so far.
     fn note(&mut self, m: &EngineModel<'_>) {
-        self.max_joint_error = self.max_joint_error.max(m.max_joint_gap());
-        self.max_path_error = self.max_path_error.max(m.max_path_distance());
-        self.steps += m.steps();
-        let s = m.sweep_stats();
+        self.add(m.max_joint_gap(), m.max_path_distance(), m.steps(), m.sweep_stats());
+    }
+
+    /// Adds what a question-3 check's engine did (before, its two searches
+    /// were left out and the figures read 0).
+    fn note_check(&mut self, c: &PitchCheck) {
+        self.add(c.max_joint_gap, c.max_path_distance, c.steps, c.sweeps);
+    }
+
+    /// Adds one run's largest gaps (m), steps and sweeps.
+    fn add(&mut self, joint_gap: f64, path_distance: f64, steps: u64, s: SweepStats) {
+        self.max_joint_error = self.max_joint_error.max(joint_gap);
+        self.max_path_error = self.max_path_error.max(path_distance);
+        self.steps += steps;
         self.sweeps.raised_steps += s.raised_steps;
         self.sweeps.raises += s.raises;
         self.sweeps.max_used = self.sweeps.max_used.max(s.max_used);
@@ -114,7 +124,7 @@ pub fn run_engine_with_progress(
     };
     let mut report = new_report(scene, "engine");
     match &scene.study {
-        Study::MinPitch { options } => report.figures = min_pitch_check(&run, options)?,
+        Study::MinPitch { options } => report.figures = min_pitch_check(&mut run, options)?,
         Study::MaxHeadSpeed { options, path } => report.figures = speed_limit(&mut run, &path.0, options)?,
         Study::Trajectory { report_times, .. } | Study::Turnaround { report_times, .. } => {
             trajectory(&mut run, report_times, progress, &mut report)?
@@ -141,7 +151,7 @@ pub fn run_engine_with_progress(
 
 /// Question 3: the engine checks the analytic answer: no contact at
 /// p_min + margin, a contact before the circle at p_min − margin.
-fn min_pitch_check(run: &EngineRun<'_>, options: &MinPitchOptions) -> Result<StudyFigures, SceneError> {
+fn min_pitch_check(run: &mut EngineRun<'_>, options: &MinPitchOptions) -> Result<StudyFigures, SceneError> {
     let scene = run.scene;
     let r = min_pitch_cancellable(&scene.dragon, options, run.cancel).map_err(|e| study_error(scene, e))?;
     let check = |pitch| {
@@ -159,6 +169,8 @@ fn min_pitch_check(run: &EngineRun<'_>, options: &MinPitchOptions) -> Result<Stu
     };
     let above = check(r.min_pitch + MIN_PITCH_MARGIN)?;
     let below = check(r.min_pitch - MIN_PITCH_MARGIN)?;
+    run.figures.note_check(&above);
+    run.figures.note_check(&below);
     let verdict = |c: &PitchCheck| EnginePitchVerdict {
         pitch: c.pitch,
         t_circle: c.t_circle,

@@ -13,8 +13,9 @@ pub fn model_error(scene: &Scene, e: ModelError) -> SceneError {
         ModelError::Head(HeadError::LeavesPath { t, t_end, .. }) => scene.error(
             "time.end",
             format!(
-                "the head reaches the end of the path (the spiral's centre) at t = {t_end:.6} s, \
-                 but the scene needs it at t = {t:.6} s; end the time span earlier"
+                "the head reaches the end of the path ({}) at t = {t_end:.6} s, \
+                 but the scene needs it at t = {t:.6} s; end the time span earlier",
+                scene.path_end
             ),
         ),
         ModelError::Chain {
@@ -101,6 +102,7 @@ pub fn engine_error(scene: &Scene, e: EngineError) -> SceneError {
             file: scene.file.clone(),
             t,
         },
+        e @ EngineError::StartsInsideCircle { .. } => scene.error("study.circle_radius", e),
         other => scene.error("engine", format!("the engine model stopped: {other}")),
     }
 }
