@@ -40,7 +40,8 @@ pub enum HeadIntegrator {
 /// Why the head cannot be placed at a time.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum HeadError {
-    /// The head runs off the end of the path (a spiral's centre).
+    /// The head runs off the end of the path (a coil-in spiral's centre,
+    /// a circle's last lap, an open spline's last point).
     #[error("the head reaches the end of the path (s = {s_end:.6} m) at t = {t_end:.6} s, before t = {t:.6} s")]
     LeavesPath {
         /// Requested time (s).

@@ -7,7 +7,7 @@ use crate::engine::EngineSettings;
 use crate::motion::{HeadIntegrator, SpeedProfile};
 use crate::output::OutputConfig;
 use crate::path::Path;
-use crate::path::{CompositePath, SCurve};
+use crate::path::{CompositePath, SCurve, SpiralDirection};
 use crate::scene::config::PathConfig;
 use crate::scene::locate_field;
 use crate::studies::{MinPitchOptions, PassageOptions, ShorteningOptions, SpeedLimitOptions, TurnaroundDesignOptions};
@@ -39,7 +39,7 @@ pub enum SceneError {
         message: String,
     },
     /// A well-formed value the models cannot use.
-    #[error("{file}:{}: field `{field}`: {message}", line.map_or("?".to_string(), |l| l.to_string()))]
+    #[error("{}", invalid_text(file, *line, field, message))]
     Invalid {
         /// The file.
         file: String,
@@ -202,12 +202,42 @@ pub struct Scene {
     /// `path.pitch`, `path.entry_radius`, …): the one to change when the
     /// dragon cannot follow the path.
     pub turn_field: &'static str,
+    /// Where the path ends, in words ("the spiral's centre", "the end of
+    /// the circle's last lap", …), for a head that runs off it.
+    pub path_end: &'static str,
 }
 
 impl Scene {
     /// An error about `field` of this scene, with its line.
     pub fn error(&self, field: &str, message: impl fmt::Display) -> SceneError {
         invalid(&self.file, &self.source, field, message)
+    }
+}
+
+/// `file:line: field `f`: message`, or, for a field not written in the
+/// file, `file: field `f` (not in the file, its default applies): message`
+/// (before, `file:?:`).
+fn invalid_text(file: &str, line: Option<usize>, field: &str, message: &str) -> String {
+    match line {
+        Some(l) => format!("{file}:{l}: field `{field}`: {message}"),
+        None => format!("{file}: field `{field}` (not in the file, its default applies): {message}"),
+    }
+}
+
+/// Where `path` ends, in the words of an error about a head that runs off it.
+pub(super) fn path_end(path: &PathConfig) -> &'static str {
+    match path {
+        PathConfig::Spiral {
+            direction: SpiralDirection::Inward,
+            ..
+        } => "the spiral's centre",
+        PathConfig::Spiral { .. } => "the spiral's outer end",
+        PathConfig::Turnaround { .. } | PathConfig::DoubleSpiral { .. } => "the end of the coil-out spiral",
+        PathConfig::Circle { .. } => "the end of the circle's last lap",
+        PathConfig::FigureEight { .. } => "the end of the figure of eight's last lap",
+        PathConfig::Serpentine { .. } => "the end of the last half circle",
+        PathConfig::Spline { closed: true, .. } => "the end of the spline's last lap",
+        PathConfig::Spline { .. } => "the spline's last point",
     }
 }
 

@@ -11,7 +11,7 @@ mod path;
 mod study;
 mod turnaround_design;
 
-use super::checked::{invalid, turn_field, Scene, SceneError};
+use super::checked::{invalid, path_end, turn_field, Scene, SceneError};
 use crate::dragon::DragonSpec;
 use crate::motion::{HeadIntegrator, HeadMotion, HeadSpec};
 use crate::output::OutputConfig;
@@ -133,6 +133,7 @@ impl Checker<'_> {
             engine,
             scurve,
             turn_field: turn_field(&c.path),
+            path_end: path_end(&c.path),
         })
     }
 
