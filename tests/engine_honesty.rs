@@ -228,3 +228,27 @@ Scene(
         ))
         .stderr(predicate::str::contains(":?:").not());
 }
+
+/// The `Fast` preset's figure in README and `EnginePreset::Fast` against
+/// the analytic model on question 1's first 30 s (measured 1.305e-4 m;
+/// the 2e-5 m written before was measured with one fixed sweep, before the
+/// error control).
+#[test]
+fn the_fast_preset_is_as_accurate_as_documented_on_question_1() {
+    let (v, _) = compare_json(
+        r#"
+Scene(
+    dragon: Standard(head_length: 3.41, body_length: 2.20, tail_length: 2.20, body_count: 221, width: 0.30, hole_offset: 0.275),
+    path: Spiral(pitch: 0.55, direction: Inward),
+    head: (speed: 1.0, start: Turn(16.0), integrator: Rk4(step: 0.01)),
+    time: (start: 0.0, end: 30.0, step: 1.0),
+    study: Trajectory(report_times: [0.0]),
+    engine: (preset: Fast),
+)
+"#,
+        true,
+    );
+    let e = v["max_position_error"].as_f64().unwrap();
+    assert!(e > 1.2e-4 && e < 1.4e-4, "{e:.4e} m, documented 1.3e-4 m");
+    assert_eq!(v["engine_step_hz"].as_f64(), Some(60.0));
+}

@@ -81,7 +81,7 @@ pub fn check_pitch_cancellable(
     let q0 = path.q_of_theta(start_theta);
     let q_circle = path.q_of_theta(circle_radius / path.b());
     let t_circle = (path.s_of_q(q_circle) - path.s_of_q(q0)) / speed;
-    if !(t_circle > 0.0) {
+    if t_circle.is_nan() || t_circle <= 0.0 {
         return Err(EngineError::StartsInsideCircle {
             pitch,
             start_radius: path.b() * start_theta,

@@ -117,8 +117,12 @@ impl EngineSettings {
         }
     }
 
-    /// 60 Hz, 4 substeps: half the cost of [`Self::accurate`], 2.3e-5 m on
-    /// question 1.
+    /// 60 Hz, 4 substeps: 1.3e-4 m on question 1's first 30 s and 2.2e-4 m
+    /// over 300 s (measured in session 8). Not cheaper than
+    /// [`Self::accurate`]: at 60 Hz the sweep error control raises every
+    /// step to 32 sweeps, about twice the CPU (13.7 s against 6.8 s over
+    /// question 1's 300 s). The 2.3e-5 m once written here was measured
+    /// with one fixed sweep, before the error control existed.
     pub fn fast() -> Self {
         Self {
             step_hz: 60.0,

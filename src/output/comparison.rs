@@ -178,7 +178,7 @@ pub fn contact_disagreement(s: &CompareSummary) -> Option<String> {
     let step = 1.0 / s.engine_step_hz;
     let differ = match (ta, te) {
         (None, None) => return None,
-        (Some(ta), Some(te)) => ba != be || !((ta - te).abs() <= step),
+        (Some(ta), Some(te)) => ba != be || (ta - te).abs().is_nan() || (ta - te).abs() > step,
         _ => true,
     };
     differ.then(|| {

@@ -41,7 +41,9 @@ pub enum EnginePreset {
     /// 120 Hz, 4 substeps: within 1e-5 m of the analytic model on question 1 (default).
     #[default]
     Accurate,
-    /// 60 Hz, 4 substeps: half the cost, about 2e-5 m on question 1.
+    /// 60 Hz, 4 substeps: 1.3e-4 m on question 1's first 30 s, 2.2e-4 m
+    /// over 300 s; the sweep error control then runs 32 sweeps on almost
+    /// every step, so it costs about twice `Accurate` (README, engine).
     Fast,
 }
 
