@@ -10,7 +10,7 @@ use crate::analytic::{first_contact, AnalyticModel, ContactOptions};
 use crate::cancel::CancelToken;
 use crate::output::{
     scan_csv, ClearanceFigures, ContactReport, GridPeak, MaxHeadSpeedFigures, MinPitchFigures, Report, ScanRow,
-    ShorteningFigures, StudyFigures, TurnaroundFigures,
+    ShorteningFigures, StudyFigures, TableContact, TurnaroundFigures,
 };
 use crate::path::CompositePath;
 use crate::scene::{Scene, SceneError, Study};
@@ -34,6 +34,21 @@ pub fn run_analytic(scene: &Scene) -> Result<Report, SceneError> {
 /// (minimum pitch, shortening, speed limit) pass the token to those models
 /// and stop at their next chain solve too.
 pub fn run_analytic_cancellable(scene: &Scene, cancel: &CancelToken) -> Result<Report, SceneError> {
+    run_analytic_with(scene, cancel, true)
+}
+
+/// [`run_analytic_cancellable`] without the search for boards passing
+/// through each other in a table of free motion (the report's
+/// `table_contact` is `NotSearched`): what `serve` runs at every edit,
+/// where that search would cost 6.6 ms of CPU on question 1 (its live
+/// drawing shows the smallest clearance instead); its downloaded results
+/// come from the full run.
+pub fn run_analytic_unsearched(scene: &Scene, cancel: &CancelToken) -> Result<Report, SceneError> {
+    run_analytic_with(scene, cancel, false)
+}
+
+/// The analytic run, with the table's contact search if `search`.
+fn run_analytic_with(scene: &Scene, cancel: &CancelToken, search: bool) -> Result<Report, SceneError> {
     let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head_motion(scene));
     let model = model.with_cancel(cancel.clone());
     // The dragon must fit behind its start, clear of itself, before
@@ -80,7 +95,13 @@ pub fn run_analytic_cancellable(scene: &Scene, cancel: &CancelToken) -> Result<R
                 || check_continuous(scene, &model, &report.states),
             )
         },
-        || table_contact(scene, &model),
+        || {
+            if search {
+                table_contact(scene, &model)
+            } else {
+                Ok(TableContact::NotSearched)
+            }
+        },
     );
     chords?;
     continuous?;

@@ -20,7 +20,7 @@ mod pictures;
 mod report;
 mod turnaround_design;
 
-pub use self::analytic::{run_analytic, run_analytic_cancellable};
+pub use self::analytic::{run_analytic, run_analytic_cancellable, run_analytic_unsearched};
 pub use self::checks::{check_chain, check_continuous, check_start_clear, CHORD_TOLERANCE};
 pub use self::compare::{compare_runs, compare_scene, SceneComparison};
 pub use self::engine::{check_engine_cost, run_engine, run_engine_with_progress, EngineFigures};

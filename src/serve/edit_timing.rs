@@ -16,7 +16,7 @@ pub struct EditTiming {
     pub wait: Duration,
     /// Parsing the scene text.
     pub parse: Duration,
-    /// The analytic run (`run_analytic_cancellable`).
+    /// The analytic run (`run_analytic_unsearched`: no table contact search).
     pub model: Duration,
     /// The drawing: clearance, path, speed ratios and packing (`drawing.rs`).
     pub draw: Duration,

@@ -25,7 +25,7 @@ use super::engine_stream::engine_response;
 use super::queue::RunQueue;
 use super::results_zip::results_zip;
 use super::server::ServeLimits;
-use crate::run::run_analytic_cancellable;
+use crate::run::{run_analytic_cancellable, run_analytic_unsearched};
 use crate::scene::parse_scene;
 use axum::body::Body;
 use axum::extract::{Path, State};
@@ -186,7 +186,9 @@ async fn run_edit(State(s): State<Arc<AppState>>, headers: HeaderMap, body: Body
             let started = Instant::now();
             let scene = parse_scene(&text, &file)?;
             let parsed = Instant::now();
-            let report = run_analytic_cancellable(&scene, cancel)?;
+            // The live drawing shows the smallest clearance; the table's
+            // contact search is left to the download (its summary.json).
+            let report = run_analytic_unsearched(&scene, cancel)?;
             let ran = Instant::now();
             let bytes = drawing_bytes(&scene, &report);
             let timing = EditTiming {
