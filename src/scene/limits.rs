@@ -82,11 +82,12 @@ fn at_most(x: f64, limit: f64) -> bool {
 }
 
 /// Work of one engine step of multibody chunks of `chunk_boards` boards,
-/// against one-board links: an upper bound fitted to the measured costs
-/// (engine CPU of question 1's first 30 s with the error control: 5× at 2
-/// boards, 5.5× at 4, 11.6× at 8, 16× at 16, README "The engine model";
-/// one step of the whole chain as one multibody, 223 boards, 680–1,570×),
-/// `2k + k²/32` for k > 1: 4.1, 8.5, 18, 40 and 1,998.
+/// against one-board links, fitted to the measured costs (engine CPU of
+/// question 1's first 30 s with the error control: 5× at 2 boards, 5.5× at
+/// 4, 11.6× at 8, 16× at 16, README "The engine model"; one step of the
+/// whole chain as one multibody, 223 boards, 680–1,570×): `2k + k²/32` for
+/// k > 1, that is 4.1, 8.5, 18, 40 and 2,000, above every measured cost but
+/// the one at k = 2 (4.1 against 5).
 fn chunk_work(chunk_boards: usize) -> f64 {
     if chunk_boards <= 1 {
         1.0
