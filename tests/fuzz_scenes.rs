@@ -23,7 +23,7 @@ use benchdragon::analytic::AnalyticModel;
 use benchdragon::chain::ChainState;
 use benchdragon::output::report_files;
 use benchdragon::run::{head_motion, run_analytic, run_engine};
-use benchdragon::scene::{parse_scene, Labels, Scene, SceneError};
+use benchdragon::scene::{parse_scene, Labels, Scene, SceneError, MAX_SHORTENING_WORK};
 use proptest::prelude::*;
 use proptest::test_runner::Config;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -31,8 +31,20 @@ use std::time::{Duration, Instant};
 
 /// The name every scene text is parsed under; errors must mention it.
 const FILE: &str = "fuzz.ron";
-/// Longest a single case may take before it counts as a hang.
-const CASE_LIMIT: Duration = Duration::from_secs(20);
+/// Longest a single case may take before it counts as a hang: the limits
+/// bound every generated case to a few seconds on an idle machine (the
+/// table's contact search, the slowest part left, to about 5 s by
+/// `MAX_CONTACT_WORK`; see [`SHORTENING_BUDGET`] for the other), and CI
+/// runs this file's properties side by side with other tests on two
+/// cores, which makes a case up to four times slower.
+const CASE_LIMIT: Duration = Duration::from_secs(60);
+/// Largest shortening study a generated scene asks for, in the limit's
+/// unit (candidates × handles²), about 0.5 s; a scene whose study would
+/// be larger but still allowed (up to [`MAX_SHORTENING_WORK`], about
+/// 15 s) gets no candidates. Those sizes are the limit tests' business
+/// (`tests/issue_010_limits_errors.rs`); larger ones are kept, to be
+/// refused.
+const SHORTENING_BUDGET: f64 = 3e5;
 /// Largest samples × handles a generated scene asks for (keeps cases fast).
 const CELL_BUDGET: usize = 4_000;
 
@@ -272,11 +284,20 @@ impl Spec {
                 ron(*step),
                 ron(*tol)
             ),
-            StudyKind::Turnaround(ratios, radii) => format!(
-                "    study: Turnaround(report_times: [{times}]{sep}{handles}, ratios: [{}], entry_radii: [{}]),\n",
-                ratios.iter().map(|&x| ron(x)).collect::<Vec<_>>().join(", "),
-                radii.iter().map(|&x| ron(x)).collect::<Vec<_>>().join(", ")
-            ),
+            StudyKind::Turnaround(ratios, radii) => {
+                let candidates = (ratios.len() * radii.len().max(1)) as f64;
+                let work = candidates * (self.dragon.handles() as f64).powi(2);
+                let ratios: &[f64] = if work > SHORTENING_BUDGET && work <= MAX_SHORTENING_WORK {
+                    &[]
+                } else {
+                    ratios
+                };
+                format!(
+                    "    study: Turnaround(report_times: [{times}]{sep}{handles}, ratios: [{}], entry_radii: [{}]),\n",
+                    ratios.iter().map(|&x| ron(x)).collect::<Vec<_>>().join(", "),
+                    radii.iter().map(|&x| ron(x)).collect::<Vec<_>>().join(", ")
+                )
+            }
             StudyKind::MaxHeadSpeed(limit) if small => {
                 format!("    study: MaxHeadSpeed(speed_limit: {}),\n", ron(*limit))
             }

@@ -110,3 +110,68 @@ fn both_models_warn_on_a_short_dragon_coiled_past_contact() {
         assert!(stderr.contains(&format!("the {model} table")), "{stderr}");
     }
 }
+
+/// A long, clear circle for a long dragon: 2,003 handles over 34,000 s of
+/// motion, far more than the search's work limit allows it.
+const LONG_CIRCLE: &str = "Scene(
+    name: \"long circle\",
+    dragon: Standard(body_count: 2000),
+    path: Circle(radius: 600.0, laps: 10),
+    head: (speed: 1.0, start: Fit),
+    time: (start: 0.0, end: 34000.0, step: 500.0),
+    study: STUDY,
+    outputs: (trajectory_csv: true, pictures: None, animation: false),
+)";
+
+/// The documented bound (README, "Limits and guarantees"): at most
+/// 3e7 certified intervals × handles, so 14,977 intervals for 2,003
+/// handles, each at most 2 s long.
+const LONG_CIRCLE_INTERVALS: u64 = 30_000_000 / 2_003;
+
+#[test]
+fn a_table_search_past_its_work_limit_says_how_far_it_checked() {
+    let text = LONG_CIRCLE.replace("STUDY", "Trajectory(report_times: [0.0])");
+    let (summary, stderr) = run("long_circle", &text, &[]);
+    let fc = &summary["first_contact"];
+    assert_eq!(fc["stopped"], "work_limit", "{fc}");
+    assert!(fc["t"].is_null(), "{fc}");
+    assert_eq!(fc["intervals"].as_u64(), Some(LONG_CIRCLE_INTERVALS), "{fc}");
+    let reached = fc["searched_to"].as_f64().unwrap();
+    // Intervals on this smooth motion are the longest allowed, 2 s.
+    assert!(
+        reached > 0.9 * 2.0 * LONG_CIRCLE_INTERVALS as f64 && reached <= 2.0 * LONG_CIRCLE_INTERVALS as f64,
+        "searched to {reached} s"
+    );
+    // The table itself is whole: every 500 s of 0..=34000 s.
+    assert_eq!(summary["samples"], 69);
+    assert!(
+        stderr.contains("warning: ")
+            && stderr.contains("long_circle.ron")
+            && stderr.contains("stopped at t = ")
+            && stderr.contains("work limit")
+            && stderr.contains("not checked"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn a_contact_study_past_its_work_limit_fails_at_the_span() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = LONG_CIRCLE.replace("STUDY", "FirstContact()");
+    let scene = write_scene(dir.path(), "long_contact.ron", &text);
+    let out = dir.path().join("out");
+    cargo_bin_cmd!("benchdragon")
+        .args(["run", scene.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"])
+        .assert()
+        .code(1)
+        .stderr(
+            predicate::str::contains("long_contact.ron:")
+                .and(predicate::str::contains("field `time.end`"))
+                .and(predicate::str::contains("work limit"))
+                .and(predicate::str::contains(format!(
+                    "{LONG_CIRCLE_INTERVALS} certified intervals"
+                )))
+                .and(predicate::str::contains("panicked").not()),
+        );
+    assert!(!out.join("long_contact").exists(), "no partial folder");
+}

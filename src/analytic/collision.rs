@@ -40,7 +40,8 @@ pub struct ContactOptions {
     pub max_step: Second,
     /// Accuracy of the contact time (s) (default: `1e-11`).
     pub time_tol: Second,
-    /// Cap on certified intervals (default: `1_000_000`).
+    /// Cap on certified intervals (default: `1_000_000`); reaching it is
+    /// [`ModelError::SearchLimit`].
     pub max_steps: usize,
     /// Whether to certify only the pairs the chain's shift symmetry leaves,
     /// once it applies (default: `true`); see the `shift` module. Off, every
@@ -379,7 +380,7 @@ pub fn first_contact(model: &AnalyticModel<'_>, opts: ContactOptions) -> Result<
         search.window_passed = search.window_passed || search.symmetry.window_passed(&start_state, &search.cur.state);
         search.steps += 1;
     }
-    Err(ModelError::SearchStalled { t, steps: search.steps })
+    Err(ModelError::SearchLimit { t, steps: search.steps })
 }
 
 /// What one step of the search found.

@@ -25,12 +25,25 @@ pub enum ModelError {
         source: ChainError,
     },
     /// The contact search could not certify the next interval, even at its
-    /// time accuracy, or ran out of intervals.
+    /// time accuracy.
     #[error(
         "the contact search stalled at t = {t} s after {steps} certified intervals: the boards' motion there \
          is too irregular to certify (a chord near tangency, or a handle that jumps)"
     )]
     SearchStalled {
+        /// Time reached (s).
+        t: Second,
+        /// Intervals certified.
+        steps: usize,
+    },
+    /// The contact search took the most certified intervals it was given
+    /// ([`super::ContactOptions::max_steps`]) before reaching its end: a
+    /// work limit, not a failure of the method.
+    #[error(
+        "the contact search reached its work limit at t = {t} s: {steps} certified intervals, the most allowed \
+         for this dragon; search a shorter span or use a smaller dragon"
+    )]
+    SearchLimit {
         /// Time reached (s).
         t: Second,
         /// Intervals certified.

@@ -1,6 +1,6 @@
 //! The JSON summary of a run and the human summary table.
 
-use super::{Report, TableContact};
+use super::{Report, SearchStop, TableContact};
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
 
@@ -41,6 +41,16 @@ pub fn summary_json(report: &Report) -> Value {
                 json!({"t": time, "boards": [boards.0 + 1, boards.1 + 1], "at_start": at_start}),
             );
         }
+        TableContact::Unsettled {
+            searched_to,
+            intervals,
+            reason,
+        } => {
+            m.insert(
+                "first_contact".into(),
+                json!({"t": null, "searched_to": searched_to, "intervals": intervals, "stopped": reason.as_str()}),
+            );
+        }
     }
     m.extend(figures(report));
     if let Some(loads) = super::loads_summary(report) {
@@ -67,8 +77,27 @@ fn figures(report: &Report) -> Map<String, Value> {
 /// `None` when none do (or the study has no such table): one line naming
 /// `file`, the time and the boards (from 1), for stderr.
 pub fn table_contact_warning(report: &Report, file: &str) -> Option<String> {
-    let TableContact::Found { time, boards, at_start } = report.table_contact else {
-        return None;
+    let (time, boards, at_start) = match report.table_contact {
+        TableContact::NotSearched | TableContact::Clear => return None,
+        TableContact::Found { time, boards, at_start } => (time, boards, at_start),
+        TableContact::Unsettled {
+            searched_to,
+            intervals,
+            reason,
+        } => {
+            let why = match reason {
+                SearchStop::WorkLimit => format!("took the {intervals} certified intervals its work limit allows"),
+                SearchStop::Stalled => format!(
+                    "could not certify the motion past it ({intervals} intervals; a chord near tangency or a \
+                     handle that jumps)"
+                ),
+            };
+            return Some(format!(
+                "warning: {file}: the search for touching boards stopped at t = {searched_to:.9} s: it {why}; \
+                 no boards touch before it, but the {} table after it is not checked (summary.json: first_contact)",
+                report.model
+            ));
+        }
     };
     let when = if at_start {
         format!("already overlap at the start, t = {time:.9} s")

@@ -57,6 +57,36 @@ pub enum TableContact {
         /// start that `allow_overlap: true` let through).
         at_start: bool,
     },
+    /// The search stopped before the span's end, at `searched_to` (s),
+    /// with no contact before it: the table after it is not checked.
+    Unsettled {
+        /// Time (s) up to which no two boards touch.
+        searched_to: Second,
+        /// Certified intervals taken.
+        intervals: usize,
+        /// Why it stopped.
+        reason: SearchStop,
+    },
+}
+
+/// Why a table's contact search stopped before the span's end.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SearchStop {
+    /// It took the most intervals the work limit allows for the dragon.
+    WorkLimit,
+    /// It could not certify the next interval even at its time accuracy
+    /// (the motion is too irregular there: a chord near tangency, a jump).
+    Stalled,
+}
+
+impl SearchStop {
+    /// The reason as `summary.json` writes it.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            SearchStop::WorkLimit => "work_limit",
+            SearchStop::Stalled => "stalled",
+        }
+    }
 }
 
 /// The results of one scene.

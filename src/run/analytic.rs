@@ -13,7 +13,7 @@ use crate::output::{
     ShorteningFigures, StudyFigures, TableContact, TurnaroundFigures,
 };
 use crate::path::CompositePath;
-use crate::scene::{Scene, SceneError, Study};
+use crate::scene::{contact_intervals, Scene, SceneError, Study};
 use crate::studies::{
     max_head_speed_cancellable, min_pitch_cancellable, shortening_study_cancellable, Clearance, MinPitchOptions,
     ShorteningOptions, SpeedLimitOptions, SpeedLimitResult,
@@ -277,6 +277,7 @@ fn contact(scene: &Scene, model: &AnalyticModel<'_>, report: &mut Report) -> Res
     let opts = ContactOptions {
         t_start: scene.times[0],
         t_end: t_max,
+        max_steps: contact_intervals(scene.dragon.handle_count()),
         ..ContactOptions::default()
     };
     let contact = first_contact(model, opts).map_err(|e| model_error(scene, e))?;

@@ -7,8 +7,8 @@ use crate::analytic::{
     check_continuity, first_contact, first_overlap, AnalyticModel, ContactOptions, ContinuityOptions, ModelError,
 };
 use crate::chain::{ChainError, ChainState};
-use crate::output::TableContact;
-use crate::scene::{Scene, SceneError, Study};
+use crate::output::{SearchStop, TableContact};
+use crate::scene::{contact_intervals, Scene, SceneError, Study};
 
 /// Refuses a table in which a handle jumps along the path, moves backwards
 /// or has a speed that is not finite ([`check_continuity`]), naming the
@@ -123,7 +123,9 @@ pub fn check_chain(scene: &Scene, st: &ChainState) -> Result<(), SceneError> {
 /// `FirstContact` study ([`first_contact`], the time to 1e-11 s), for the
 /// studies whose table shows free motion; [`TableContact::NotSearched`]
 /// for the others. A table past a contact is still written (the boards
-/// pass through each other there); this is what says so.
+/// pass through each other there); this is what says so. The search
+/// takes at most [`contact_intervals`] intervals; one that stops before
+/// the span's end is [`TableContact::Unsettled`].
 pub fn table_contact(scene: &Scene, model: &AnalyticModel<'_>) -> Result<TableContact, SceneError> {
     if !matches!(scene.study, Study::Trajectory { .. } | Study::Turnaround { .. }) {
         return Ok(TableContact::NotSearched);
@@ -131,14 +133,25 @@ pub fn table_contact(scene: &Scene, model: &AnalyticModel<'_>) -> Result<TableCo
     let opts = ContactOptions {
         t_start: scene.times[0],
         t_end: scene.t_end,
+        max_steps: contact_intervals(scene.dragon.handle_count()),
         ..ContactOptions::default()
     };
-    Ok(match first_contact(model, opts).map_err(|e| model_error(scene, e))? {
-        None => TableContact::Clear,
-        Some(c) => TableContact::Found {
+    let unsettled = |searched_to, intervals, reason| TableContact::Unsettled {
+        searched_to,
+        intervals,
+        reason,
+    };
+    Ok(match first_contact(model, opts) {
+        Ok(None) => TableContact::Clear,
+        Ok(Some(c)) => TableContact::Found {
             time: c.time,
             boards: c.boards,
             at_start: c.at_start,
         },
+        // A search that stops before the span's end leaves the table as it
+        // is, with a warning that says how far it is checked.
+        Err(ModelError::SearchLimit { t, steps }) => unsettled(t, steps, SearchStop::WorkLimit),
+        Err(ModelError::SearchStalled { t, steps }) => unsettled(t, steps, SearchStop::Stalled),
+        Err(e) => return Err(model_error(scene, e)),
     })
 }

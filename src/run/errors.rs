@@ -39,6 +39,7 @@ pub fn model_error(scene: &Scene, e: ModelError) -> SceneError {
         ),
 
         e @ ModelError::SearchStalled { .. } => scene.error("path", e),
+        e @ ModelError::SearchLimit { .. } => scene.error("time.end", e),
         ModelError::Cancelled { t } => SceneError::Cancelled {
             file: scene.file.clone(),
             t,

@@ -51,9 +51,33 @@ pub const MAX_ENGINE_BOARD_STEPS: f64 = 2e8;
 
 /// Largest shortening study (question 4's `ratios` × `entry_radii`
 /// candidates × handles²): each candidate's collision check over the passage
-/// costs about 1.5 µs × handles² of CPU (question 4's 25 candidates × 224²
-/// = 1.25e6 take 1.9 s), so this bounds the study to about 15 s.
+/// samples the whole dragon every 0.5 s while it passes, so its cost grows
+/// with handles × samples, and the samples with the dragon's length: about
+/// 1.5 µs × handles² of CPU (question 4's 25 candidates × 224² = 1.25e6
+/// take 1.9 s). Measured at the limit (23 December 2026, idle 2-core
+/// machine): 2 candidates of 2,216 handles, 9.8e6, took 15.0 s of wall
+/// time and 29 s of CPU, peaking at 66 MB (the check holds a few chain
+/// states, not one per sample: 2.1 GB before). So this bounds the study
+/// to about 15 s.
 pub const MAX_SHORTENING_WORK: f64 = 1e7;
+
+/// Largest contact search (certified intervals × handles) of one run: a
+/// `FirstContact` study's, or the one over a `Trajectory` or `Turnaround`
+/// table's span. An interval costs about 0.17 µs per handle (question 2's
+/// 206 intervals of 224 handles take 8.3 ms; 49,925 intervals of 2,003
+/// handles on a circle took 16.4 s of CPU), so this bounds a search to
+/// about 5 s: 133,900 intervals of question 1's dragon, which at the
+/// longest interval, 2 s, is three days of motion. The search counts its
+/// intervals as it goes, so the bound holds however the motion makes it
+/// halve them; see [`contact_intervals`].
+pub const MAX_CONTACT_WORK: f64 = 3e7;
+
+/// The most certified intervals a contact search of a dragon of `handles`
+/// handles may take ([`MAX_CONTACT_WORK`] / handles, at least 100, at most
+/// the search's own cap of a million).
+pub fn contact_intervals(handles: usize) -> usize {
+    ((MAX_CONTACT_WORK / handles.max(1) as f64) as usize).clamp(100, 1_000_000)
+}
 
 /// Largest turnaround design (its most evaluations, see
 /// `validate/turnaround_design.rs`, × handles²): one design's passage time

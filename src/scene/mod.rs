@@ -20,8 +20,9 @@ pub use self::head_profile::{
     parse_profile_csv, read_profile_csv, ProfileConfig, ProfileCsvError, ProfileRows, MAX_PROFILE_BYTES,
 };
 pub use self::limits::{
-    engine_steps, EngineCost, MAX_ENGINE_BOARD_STEPS, MAX_ENGINE_STEPS, MAX_PATH_SCALE, MAX_RK4_STEPS, MAX_SCENE_BYTES,
-    MAX_SCURVE_SIZE, MAX_SWEEP_POINTS, MAX_XLSX_CELLS, MAX_XLSX_DECIMALS, MIN_ENTRY_RADIUS, XLSX_MAX_COLUMNS,
+    contact_intervals, engine_steps, EngineCost, MAX_CONTACT_WORK, MAX_ENGINE_BOARD_STEPS, MAX_ENGINE_STEPS,
+    MAX_PATH_SCALE, MAX_RK4_STEPS, MAX_SCENE_BYTES, MAX_SCURVE_SIZE, MAX_SHORTENING_WORK, MAX_SWEEP_POINTS,
+    MAX_XLSX_CELLS, MAX_XLSX_DECIMALS, MIN_ENTRY_RADIUS, XLSX_MAX_COLUMNS,
 };
 pub use self::load::{load_scene, parse_config, parse_scene};
 pub use self::locate::locate_field;

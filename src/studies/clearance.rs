@@ -64,22 +64,37 @@ pub struct WindowClearance {
 
 /// Over consecutive samples: the largest and smallest handle advance per
 /// head advance, and the largest gap (m) between a handle's advance and the
-/// trapezoid rule on its speeds (about the jump when a handle jumps).
-fn advances(states: &[ChainState]) -> (f64, f64, Meter) {
-    let (mut max_adv, mut min_adv, mut max_jump) = (f64::NEG_INFINITY, f64::INFINITY, 0.0f64);
-    for w in states.windows(2) {
-        let head = w[1].s[0] - w[0].s[0];
-        let dt = w[1].t - w[0].t;
-        for i in 0..w[0].len().min(w[1].len()) {
-            let advance = w[1].s[i] - w[0].s[i];
-            let r = advance / head;
-            max_adv = max_adv.max(r);
-            min_adv = min_adv.min(r);
-            let trapezoid = 0.5 * (w[0].speed[i] + w[1].speed[i]) * dt;
-            max_jump = max_jump.max((advance - trapezoid).abs());
+/// trapezoid rule on its speeds (about the jump when a handle jumps),
+/// gathered one sample interval at a time.
+#[derive(Clone, Copy, Debug)]
+struct Advances {
+    max_adv: f64,
+    min_adv: f64,
+    max_jump: Meter,
+}
+
+impl Advances {
+    fn new() -> Self {
+        Self {
+            max_adv: f64::NEG_INFINITY,
+            min_adv: f64::INFINITY,
+            max_jump: 0.0,
         }
     }
-    (max_adv, min_adv, max_jump)
+
+    /// Takes in the interval from `a` to `b`.
+    fn add(&mut self, a: &ChainState, b: &ChainState) {
+        let head = b.s[0] - a.s[0];
+        let dt = b.t - a.t;
+        for i in 0..a.len().min(b.len()) {
+            let advance = b.s[i] - a.s[i];
+            let r = advance / head;
+            self.max_adv = self.max_adv.max(r);
+            self.min_adv = self.min_adv.min(r);
+            let trapezoid = 0.5 * (a.speed[i] + b.speed[i]) * dt;
+            self.max_jump = self.max_jump.max((advance - trapezoid).abs());
+        }
+    }
 }
 
 /// The smallest gap over `[t_lo, t_hi]` (s) among the first `boards`
@@ -95,39 +110,59 @@ pub fn window_clearance(
         min_separation(model, st, margin).map_or((margin, (0, 0)), |g| (g.gap.min(margin), g.boards))
     };
     let n_steps = ((t_hi - t_lo) / opts.sample_dt).ceil().max(1.0) as usize;
-    let mut states: Vec<ChainState> = Vec::with_capacity(n_steps + 1);
+    // Only two states are held while sampling (the last one warm-starts the
+    // next), and a sampled local minimum's state is kept for its refinement
+    // only while it can still pass the test below: the smallest sample can
+    // only fall, so one that fails against the smallest so far fails at the
+    // end too. Memory is thus a few states, not one per sample (a
+    // 2,216-handle passage of 7,400 samples held 0.9 GB).
     let mut gaps: Vec<(Second, Meter, (usize, usize))> = Vec::with_capacity(n_steps + 1);
+    let mut kept: Vec<(usize, ChainState)> = Vec::new();
+    let mut advances = Advances::new();
+    let mut g_min = f64::INFINITY;
+    let mut prev = ChainState::default();
+    let mut cur = ChainState::default();
     for k in 0..=n_steps {
         let t = if k == n_steps {
             t_hi
         } else {
             t_lo + k as f64 * (t_hi - t_lo) / n_steps as f64
         };
-        let mut st = ChainState::default();
-        model.partial_state_into(t, boards, states.last(), &mut st)?;
-        let (g, pair) = gap_of(&st);
+        std::mem::swap(&mut prev, &mut cur);
+        model.partial_state_into(t, boards, (k > 0).then_some(&prev), &mut cur)?;
+        let (g, pair) = gap_of(&cur);
         gaps.push((t, g, pair));
-        states.push(st);
+        g_min = g_min.min(g);
+        if k > 0 {
+            advances.add(&prev, &cur);
+            // Sample k − 1 is now complete with both its neighbours.
+            if may_refine(&gaps, k - 1, g_min, margin) {
+                kept.push((k - 1, prev.clone()));
+            }
+        }
     }
-    let (max_adv, min_adv, max_jump) = advances(&states);
-    let g_min = gaps.iter().map(|x| x.1).fold(f64::INFINITY, f64::min);
+    if may_refine(&gaps, n_steps, g_min, margin) {
+        kept.push((n_steps, cur.clone()));
+    }
+    let Advances {
+        max_adv,
+        min_adv,
+        max_jump,
+    } = advances;
     let mut best = *gaps
         .iter()
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .expect("at least one sample");
     let mut scratch = ChainState::default();
     let mut refined = 0;
-    for i in 0..gaps.len() {
-        let g = gaps[i].1;
-        let d_left = if i == 0 { 0.0 } else { gaps[i - 1].1 - g };
-        let d_right = if i + 1 == gaps.len() { 0.0 } else { gaps[i + 1].1 - g };
-        if !(d_left >= 0.0 && d_right >= 0.0 && g - d_left.max(d_right) <= g_min && g < margin) {
+    for (i, warm) in &kept {
+        let i = *i;
+        if !may_refine(&gaps, i, g_min, margin) {
             continue;
         }
         refined += 1;
         let lo = gaps[i.saturating_sub(1)].0;
         let hi = gaps[(i + 1).min(gaps.len() - 1)].0;
-        let warm = &states[i];
         let m = try_brent_min(
             |t| {
                 model
@@ -153,4 +188,15 @@ pub fn window_clearance(
         min_advance_ratio: min_adv,
         max_jump,
     })
+}
+
+/// Whether the sampled local minimum at `i` may hide a value at or below
+/// `g_min` between its neighbours: its drop from them, δ = max(g_{i−1} −
+/// g_i, g_{i+1} − g_i), with both drops ≥ 0, leaves g_i − δ ≤ `g_min`, and
+/// the gap is below the broad-phase `margin` (m) at which gaps are capped.
+fn may_refine(gaps: &[(Second, Meter, (usize, usize))], i: usize, g_min: Meter, margin: Meter) -> bool {
+    let g = gaps[i].1;
+    let d_left = if i == 0 { 0.0 } else { gaps[i - 1].1 - g };
+    let d_right = if i + 1 == gaps.len() { 0.0 } else { gaps[i + 1].1 - g };
+    d_left >= 0.0 && d_right >= 0.0 && g - d_left.max(d_right) <= g_min && g < margin
 }
