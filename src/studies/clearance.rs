@@ -200,3 +200,119 @@ fn may_refine(gaps: &[(Second, Meter, (usize, usize))], i: usize, g_min: Meter, 
     let d_right = if i + 1 == gaps.len() { 0.0 } else { gaps[i + 1].1 - g };
     d_left >= 0.0 && d_right >= 0.0 && g - d_left.max(d_right) <= g_min && g < margin
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analytic::{HeadMotion, HeadSpec};
+    use crate::dragon::DragonSpec;
+    use crate::path::{SCurve, Spiral, TurnaroundSpec};
+    use crate::studies::turnaround::{passage_window, turnaround_model};
+
+    /// The scan as it was written before it streamed its samples: every
+    /// state kept, the advances over all of them, every sample tested
+    /// against the final smallest gap. The reference the streaming scan
+    /// must match bit for bit.
+    fn keep_all(
+        model: &AnalyticModel<'_>,
+        (t_lo, t_hi): (Second, Second),
+        boards: usize,
+        opts: &ClearanceOptions,
+    ) -> WindowClearance {
+        let margin = opts.broad_margin;
+        let gap_of = |st: &ChainState| -> (Meter, (usize, usize)) {
+            min_separation(model, st, margin).map_or((margin, (0, 0)), |g| (g.gap.min(margin), g.boards))
+        };
+        let n = ((t_hi - t_lo) / opts.sample_dt).ceil().max(1.0) as usize;
+        let mut states: Vec<ChainState> = Vec::new();
+        let mut gaps = Vec::new();
+        for k in 0..=n {
+            let t = if k == n {
+                t_hi
+            } else {
+                t_lo + k as f64 * (t_hi - t_lo) / n as f64
+            };
+            let mut st = ChainState::default();
+            model.partial_state_into(t, boards, states.last(), &mut st).unwrap();
+            let (g, pair) = gap_of(&st);
+            gaps.push((t, g, pair));
+            states.push(st);
+        }
+        let mut adv = Advances::new();
+        for w in states.windows(2) {
+            adv.add(&w[0], &w[1]);
+        }
+        let g_min = gaps.iter().map(|x| x.1).fold(f64::INFINITY, f64::min);
+        let mut best = *gaps.iter().min_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+        let mut scratch = ChainState::default();
+        let mut refined = 0;
+        for i in 0..gaps.len() {
+            if !may_refine(&gaps, i, g_min, margin) {
+                continue;
+            }
+            refined += 1;
+            let (lo, hi) = (gaps[i.saturating_sub(1)].0, gaps[(i + 1).min(gaps.len() - 1)].0);
+            let m = try_brent_min(
+                |t| {
+                    model
+                        .partial_state_into(t, boards, Some(&states[i]), &mut scratch)
+                        .map(|()| gap_of(&scratch).0)
+                },
+                lo,
+                hi,
+                Tolerance::absolute(opts.time_tol),
+            )
+            .unwrap();
+            if m.value < best.1 {
+                model
+                    .partial_state_into(m.x, boards, Some(&states[i]), &mut scratch)
+                    .unwrap();
+                let (g, pair) = gap_of(&scratch);
+                best = (m.x, g, pair);
+            }
+        }
+        WindowClearance {
+            min_gap: best.1,
+            time: best.0,
+            boards: best.2,
+            refined,
+            max_advance_ratio: adv.max_adv,
+            min_advance_ratio: adv.min_adv,
+            max_jump: adv.max_jump,
+        }
+    }
+
+    /// Question 4's turnaround at three clear candidates of its shortening
+    /// study, and a spiral coiled in below the minimum pitch, where boards
+    /// touch.
+    #[test]
+    fn the_streaming_scan_matches_the_scan_that_kept_every_state() {
+        let dragon = DragonSpec::contest();
+        let opts = ClearanceOptions::default();
+        for (entry, k) in [(4.5, 2.0), (4.0, 1.5), (3.0, 1.0)] {
+            let sc = SCurve::design(TurnaroundSpec {
+                pitch: 1.7,
+                circle_radius: 4.5,
+                ratio: k,
+                entry_radius: Some(entry),
+            })
+            .unwrap();
+            let path = sc.path().unwrap();
+            let model = turnaround_model(&path, &dragon, 1.0);
+            let window = passage_window(&model, sc.length(), 10.0, 5.0).unwrap();
+            let streamed = window_clearance(&model, window, dragon.board_count(), &opts).unwrap();
+            let reference = keep_all(&model, window, dragon.board_count(), &opts);
+            assert_eq!(streamed, reference, "entry {entry} m, k = {k}");
+            assert!(streamed.refined > 0, "entry {entry} m, k = {k}: no minimum refined");
+            assert!(streamed.min_gap > 0.0, "entry {entry} m, k = {k}");
+        }
+        // A coil-in at 0.40 m, below the minimum pitch: boards touch.
+        let sp = Spiral::coil_in(0.40);
+        let q0 = sp.q_of_theta(32.0 * std::f64::consts::PI);
+        let model = AnalyticModel::new(&sp, &dragon, HeadMotion::new(&sp, HeadSpec::closed_form(q0, 1.0)));
+        let window = (150.0, 300.0);
+        let streamed = window_clearance(&model, window, dragon.board_count(), &opts).unwrap();
+        assert_eq!(streamed, keep_all(&model, window, dragon.board_count(), &opts));
+        assert!(streamed.min_gap < 0.0 && streamed.refined > 0, "{streamed:?}");
+    }
+}
