@@ -78,3 +78,30 @@ fn a_sweep_of_question_two_matches_single_runs() {
     // Boards 1 and 9, 0-based.
     assert_eq!(points[2].colliding_boards, Some((0, 8)));
 }
+
+/// A sweep of a `Trajectory` scene reports, at each point, the first
+/// contact of its table's span, which a `FirstContact` study of the same
+/// motion finds on its own.
+#[test]
+fn a_trajectory_sweep_reports_the_tables_first_contact() {
+    let coil = SCENE.replace("end: 50.0", "end: 100.0");
+    let sets = [parse_set("path.pitch=0.55,0.9").unwrap()];
+    let points = sweep(&coil, "inline.ron", &sets, &|| ()).unwrap();
+    let mut touching = 0;
+    for p in &points {
+        let text = coil
+            .replace("pitch: 0.55", &format!("pitch: {}", p.values[0].1))
+            .replace("study: Trajectory()", "study: FirstContact()");
+        let study = run_analytic(&parse_scene(&text, "contact.ron").unwrap()).unwrap();
+        let expected = study.contact.as_ref().map(|c| (c.time, c.boards));
+        assert_eq!(p.collision_time.zip(p.colliding_boards), expected, "{p:?}");
+        if expected.is_some() {
+            touching += 1;
+            assert_eq!(p.min_separation, 0.0);
+        }
+    }
+    assert_eq!(
+        touching, 1,
+        "the 0.55 m pitch touches within 100 s, 0.9 m does not: {points:?}"
+    );
+}

@@ -30,7 +30,7 @@ pub use self::stream::{run_shard, ShardDone};
 use crate::analytic::min_separation_of;
 use crate::cancel::CancelToken;
 use crate::numeric::readable;
-use crate::output::Report;
+use crate::output::{Report, TableContact};
 use crate::run::run_analytic_cancellable;
 use crate::scene::{apply_overrides, check_scene, parse_config, Override, SceneConfig, SceneError, MAX_SWEEP_POINTS};
 use crate::units::{Meter, MeterPerSecond, Second};
@@ -41,7 +41,10 @@ use rayon::prelude::*;
 pub struct SweepPoint {
     /// The values set, in the order of the overrides.
     pub values: Vec<(String, f64)>,
-    /// First contact time (s), for contact studies that found one.
+    /// First contact time (s): a contact study's, or for a `Trajectory` or
+    /// `Turnaround` table the first contact its span's search found (`None`
+    /// also where that search stopped at its work limit, see
+    /// [`crate::output::TableContact::Unsettled`]).
     pub collision_time: Option<Second>,
     /// The touching boards (0-based; `sweep.csv` numbers them from 1), with
     /// `collision_time`.
@@ -279,7 +282,18 @@ pub fn figures(report: &Report, values: Vec<(String, f64)>) -> SweepPoint {
             }
         }
     }
-    let min_separation = if report.contact.is_some() {
+    // A table of free motion has its span searched for the first contact
+    // (`Report::table_contact`): it is the point's contact as a contact
+    // study's is.
+    let contact = report
+        .contact
+        .as_ref()
+        .map(|c| (c.time, c.boards))
+        .or(match report.table_contact {
+            TableContact::Found { time, boards, .. } => Some((time, boards)),
+            _ => None,
+        });
+    let min_separation = if contact.is_some() {
         0.0
     } else {
         report
@@ -290,8 +304,8 @@ pub fn figures(report: &Report, values: Vec<(String, f64)>) -> SweepPoint {
     };
     SweepPoint {
         values,
-        collision_time: report.contact.as_ref().map(|c| c.time),
-        colliding_boards: report.contact.as_ref().map(|c| c.boards),
+        collision_time: contact.map(|c| c.0),
+        colliding_boards: contact.map(|c| c.1),
         min_separation,
         peak_speed,
         peak_handle,
