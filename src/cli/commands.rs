@@ -7,10 +7,10 @@ use super::{FileFlags, Model};
 use crate::cancel::CancelToken;
 use crate::numeric::readable;
 use crate::output::{
-    animation_html, check_name, check_out_folder, comparison_files, contact_disagreement, dragon_picture, file_target,
-    human_comparison, human_summary, report_animation, scene_files, summary_json, table_contact_warning,
-    write_file_atomic, write_report, write_reports, Animation, AnimationModel, DragonPicture, FileOptions, ImageFormat,
-    ReportFolder, DEFAULT_PICTURE_SIZE,
+    analytic_check_warning, animation_html, check_name, check_out_folder, comparison_files, contact_disagreement,
+    dragon_picture, file_target, human_comparison, human_summary, report_animation, scene_files, summary_json,
+    table_contact_warning, write_file_atomic, write_report, write_reports, Animation, AnimationModel, DragonPicture,
+    FileOptions, ImageFormat, ReportFolder, DEFAULT_PICTURE_SIZE,
 };
 use crate::run::{check_engine_cost, compare_scene, run_analytic, state_at};
 use crate::scene::{load_scene, read_scene_file, Override, Scene};
@@ -84,6 +84,9 @@ pub(super) fn run(
     for (((report, _), dir), scene) in outputs.iter().zip(dirs).zip(&loaded) {
         // A warning, so even with --quiet.
         if let Some(warning) = table_contact_warning(report, &scene.file) {
+            eprintln!("{warning}");
+        }
+        if let Some(warning) = analytic_check_warning(report, &scene.file) {
             eprintln!("{warning}");
         }
         if !quiet {

@@ -6,6 +6,7 @@
 //! Every figure serialises under the key `summary.json` has always used,
 //! and the whole run's figures flatten into that file's top level.
 
+use crate::compare::ErrorSite;
 use crate::units::{Meter, MeterPerSecond, Second};
 use serde::{Serialize, Serializer};
 
@@ -350,6 +351,47 @@ pub struct EngineRunFigures {
     pub engine_steps: u64,
     /// The sweeps.
     pub engine_sweeps: SweepFigures,
+}
+
+/// An engine run's table checked against the analytic model at the same
+/// sample times (`summary.json`'s `analytic_check`): the figures carry the
+/// names `compare`'s summary gives them (handles 0-based, as there).
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct AnalyticCheck {
+    /// Instants compared.
+    pub samples: usize,
+    /// Largest distance of an engine handle from the analytic one (m);
+    /// `null` when nothing was compared (see `reason`).
+    pub max_position_error: Option<Meter>,
+    /// Root mean square of the position errors (m); `null` as above.
+    pub rms_position_error: Option<Meter>,
+    /// Largest |engine speed − analytic speed| (m/s); `null` as above.
+    pub max_speed_error: Option<MeterPerSecond>,
+    /// Where the largest position error occurred.
+    pub max_position_error_at: Option<ErrorSite>,
+    /// Where the largest speed error occurred.
+    pub max_speed_error_at: Option<ErrorSite>,
+    /// The position error (m) above which `run` warns.
+    pub position_threshold: Meter,
+    /// The speed error (m/s) above which `run` warns.
+    pub speed_threshold: MeterPerSecond,
+    /// Why nothing was compared (the analytic model could not run the
+    /// scene's samples), or `null`.
+    pub reason: Option<String>,
+}
+
+impl AnalyticCheck {
+    /// Whether the position error passes its threshold.
+    pub fn position_off(&self) -> bool {
+        self.max_position_error
+            .is_some_and(|e| e > self.position_threshold || e.is_nan())
+    }
+
+    /// Whether the speed error passes its threshold.
+    pub fn speed_off(&self) -> bool {
+        self.max_speed_error
+            .is_some_and(|e| e > self.speed_threshold || e.is_nan())
+    }
 }
 
 impl StudyFigures {

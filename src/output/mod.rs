@@ -37,9 +37,9 @@ pub use self::dir::{
     LOCK_WAIT, MAX_NAME_BYTES,
 };
 pub use self::figures::{
-    ClearanceFigures, DesignFigures, EngineMaxHeadSpeedFigures, EngineMinPitchFigures, EnginePitchVerdict,
-    EngineRunFigures, FastestPassageFigures, GridPeak, MaxHeadSpeedFigures, MinPitchFigures, SCurveFigures, ScanRow,
-    ShorteningFigures, StudyFigures, SweepFigures, TurnaroundDesignFigures, TurnaroundFigures,
+    AnalyticCheck, ClearanceFigures, DesignFigures, EngineMaxHeadSpeedFigures, EngineMinPitchFigures,
+    EnginePitchVerdict, EngineRunFigures, FastestPassageFigures, GridPeak, MaxHeadSpeedFigures, MinPitchFigures,
+    SCurveFigures, ScanRow, ShorteningFigures, StudyFigures, SweepFigures, TurnaroundDesignFigures, TurnaroundFigures,
 };
 pub use self::file::{file_target, write_file_atomic};
 pub use self::files::{report_files, scene_files, FileOptions, FilesError};
@@ -53,7 +53,7 @@ pub use self::plot::{
 };
 pub use self::profile::{profile_csv, ProfileRow};
 pub use self::scan::scan_csv;
-pub use self::summary::{human_summary, summary_json, table_contact_warning};
+pub use self::summary::{analytic_check_warning, human_summary, summary_json, table_contact_warning};
 pub use self::table::{ContactReport, Report, ReportRow, SearchStop, TableContact};
 pub use self::xlsx::{contact_workbook, trajectory_workbook};
 // For `serve`'s drawings: the same path samples and frame choice as the animation page.

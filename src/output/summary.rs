@@ -1,6 +1,8 @@
 //! The JSON summary of a run and the human summary table.
 
-use super::{Report, SearchStop, TableContact};
+use super::{AnalyticCheck, Report, SearchStop, TableContact};
+use crate::compare::ErrorSite;
+use crate::numeric::readable;
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
 
@@ -53,6 +55,9 @@ pub fn summary_json(report: &Report) -> Value {
         }
     }
     m.extend(figures(report));
+    if let Some(check) = &report.analytic_check {
+        m.insert("analytic_check".into(), json!(check));
+    }
     if let Some(loads) = super::loads_summary(report) {
         m.insert("loads".into(), loads);
     }
@@ -113,6 +118,78 @@ pub fn table_contact_warning(report: &Report, file: &str) -> Option<String> {
     ))
 }
 
+/// The warning for an engine table off the analytic model: one line naming
+/// `file`, each figure past its threshold, the time and the handle where it
+/// occurred; `None` when both are within them (or nothing was checked),
+/// for stderr.
+pub fn analytic_check_warning(report: &Report, file: &str) -> Option<String> {
+    let c = report.analytic_check.as_ref()?;
+    let at = |site: Option<ErrorSite>| {
+        site.map_or(String::new(), |w| {
+            format!(
+                " at t = {} s, handle {} ({})",
+                short_time(w.t),
+                w.handle,
+                report.dragon.handle_name_en(w.handle)
+            )
+        })
+    };
+    let mut off = Vec::new();
+    if let (true, Some(e)) = (c.position_off(), c.max_position_error) {
+        off.push(format!(
+            "{e:.3e} m in position{} (threshold {} m)",
+            at(c.max_position_error_at),
+            readable(c.position_threshold)
+        ));
+    }
+    if let (true, Some(e)) = (c.speed_off(), c.max_speed_error) {
+        off.push(format!(
+            "{e:.3e} m/s in speed{} (threshold {} m/s)",
+            at(c.max_speed_error_at),
+            readable(c.speed_threshold)
+        ));
+    }
+    (!off.is_empty()).then(|| {
+        format!(
+            "warning: {file}: the {} table is off the analytic model by {} over its {} samples: its positions and \
+             speeds are not the motion the scene sets (summary.json: analytic_check; `compare` writes every \
+             sample's errors)",
+            report.model,
+            off.join(" and by "),
+            c.samples
+        )
+    })
+}
+
+/// A sample time (s) to 1e-9 s without trailing zeros: `6`, `12.9` (a
+/// time on a 0.1 s grid is `12.900000000000006` in full).
+fn short_time(t: f64) -> String {
+    let s = format!("{t:.9}");
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
+/// The analytic check as one line of the human summary.
+fn analytic_check_line(c: &AnalyticCheck) -> String {
+    let site = |w: Option<ErrorSite>| {
+        w.map_or(String::new(), |w| {
+            format!(" (t = {} s, handle {})", short_time(w.t), w.handle)
+        })
+    };
+    match (c.max_position_error, c.max_speed_error, &c.reason) {
+        (Some(p), Some(v), _) => format!(
+            "  against the analytic model over {} samples: max position error {p:.3e} m{}, max speed error {v:.3e} \
+             m/s{}\n",
+            c.samples,
+            site(c.max_position_error_at),
+            site(c.max_speed_error_at)
+        ),
+        (_, _, reason) => format!(
+            "  against the analytic model: not checked: {}\n",
+            reason.as_deref().unwrap_or("nothing compared")
+        ),
+    }
+}
+
 /// `value` as a `summary.json` file: pretty JSON, keys in alphabetical
 /// order at every level, and a final newline.
 pub fn json_file<T: serde::Serialize>(value: &T) -> Vec<u8> {
@@ -145,6 +222,9 @@ pub fn human_summary(report: &Report) -> String {
         );
     } else if report.study == "first_contact" {
         let _ = writeln!(s, "  no contact within the time span");
+    }
+    if let Some(c) = &report.analytic_check {
+        s.push_str(&analytic_check_line(c));
     }
     for (k, v) in &figures(report) {
         let text = v.to_string();

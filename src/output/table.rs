@@ -1,6 +1,6 @@
 //! `Report`: what a scene run produced, shared by every writer.
 
-use super::{EngineRunFigures, OutputConfig, StudyFigures};
+use super::{AnalyticCheck, EngineRunFigures, OutputConfig, StudyFigures};
 use crate::chain::{CarrierLoads, ChainState};
 use crate::dragon::DragonSpec;
 use crate::units::{Meter, MeterPerSecond, Second};
@@ -114,6 +114,9 @@ pub struct Report {
     pub figures: StudyFigures,
     /// The engine's health figures, for engine runs.
     pub engine: Option<EngineRunFigures>,
+    /// An engine run's samples against the analytic model at the same
+    /// times, for the studies that sample a trajectory.
+    pub analytic_check: Option<AnalyticCheck>,
     /// Further files of the study (name, bytes), e.g. `scan.csv`.
     pub extra_files: Vec<(String, Vec<u8>)>,
     /// What the study's own pictures show, for studies that have them.

@@ -4,10 +4,11 @@
 use super::{head_motion, run_analytic, run_engine_with_progress, EngineFigures};
 use crate::analytic::{load_window_series, AnalyticModel};
 use crate::cancel::CancelToken;
-use crate::chain::CarrierLoads;
-use crate::compare::{common_states, compare_loads, compare_states, locate, Comparison};
+use crate::chain::{CarrierLoads, ChainState};
+use crate::compare::{common_states, compare_loads, compare_states, locate, Comparison, ErrorSite};
 use crate::engine::ringing_period;
 use crate::output::{CompareSummary, CompareSweeps, Report, StudyFigures};
+use crate::path::Path;
 use crate::scene::{Scene, SceneError};
 
 /// Both models' runs of a scene and how far apart they are.
@@ -41,9 +42,11 @@ pub fn compare_scene(
 /// The comparison of `scene`'s two runs, already made: the analytic one and
 /// the engine one with its health figures.
 pub fn compare_runs(scene: &Scene, analytic: Report, engine: Report, figures: EngineFigures) -> SceneComparison {
-    let (a, e) = common_states(&analytic.states, &engine.states);
-    let c = compare_states(&a, &e);
-    let path = scene.path.as_ref();
+    let TrajectoryErrors {
+        comparison: c,
+        max_position_error_at,
+        max_speed_error_at,
+    } = trajectory_errors(scene.path.as_ref(), &analytic.states, &engine.states);
     let pitch_check = match &engine.figures {
         StudyFigures::EngineMinPitch(f) => Some(f),
         _ => None,
@@ -60,8 +63,8 @@ pub fn compare_runs(scene: &Scene, analytic: Report, engine: Report, figures: En
         max_position_error: compared.then_some(c.max_position_error),
         rms_position_error: compared.then_some(c.rms_position_error),
         max_speed_error: compared.then_some(c.max_speed_error),
-        max_position_error_at: c.worst_position.and_then(|r| locate(path, &a, &r, r.position_error)),
-        max_speed_error_at: c.worst_speed.and_then(|r| locate(path, &a, &r, r.speed_error.abs())),
+        max_position_error_at,
+        max_speed_error_at,
         engine_sweeps: CompareSweeps {
             raised_steps: figures.sweeps.raised_steps,
             raises: figures.sweeps.raises,
@@ -90,6 +93,35 @@ pub fn compare_runs(scene: &Scene, analytic: Report, engine: Report, figures: En
         engine_figures: figures,
         comparison: c,
         summary,
+    }
+}
+
+/// How far an engine run's states are from the analytic ones at the
+/// instants both hold, and where the largest errors lie: what `compare`
+/// reports, and what an engine run checks itself with
+/// (`src/run/analytic_check.rs`).
+pub(super) struct TrajectoryErrors {
+    /// Every compared instant and handle.
+    pub comparison: Comparison,
+    /// Where the largest position error occurred.
+    pub max_position_error_at: Option<ErrorSite>,
+    /// Where the largest speed error occurred.
+    pub max_speed_error_at: Option<ErrorSite>,
+}
+
+/// The errors of `engine` against `analytic` on `path`, at the instants
+/// both hold ([`common_states`]).
+pub(super) fn trajectory_errors(path: &dyn Path, analytic: &[ChainState], engine: &[ChainState]) -> TrajectoryErrors {
+    let (a, e) = common_states(analytic, engine);
+    let comparison = compare_states(&a, &e);
+    TrajectoryErrors {
+        max_position_error_at: comparison
+            .worst_position
+            .and_then(|r| locate(path, &a, &r, r.position_error)),
+        max_speed_error_at: comparison
+            .worst_speed
+            .and_then(|r| locate(path, &a, &r, r.speed_error.abs())),
+        comparison,
     }
 }
 

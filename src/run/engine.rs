@@ -4,6 +4,7 @@
 //! step.
 
 use super::analytic::speed_limit_result;
+use super::analytic_check::analytic_check;
 use super::checks::{check_continuous, check_start_clear, table_contact};
 use super::errors::{engine_error, model_error, study_error};
 use super::head_motion;
@@ -127,9 +128,24 @@ pub fn run_engine_with_progress(
         Study::MinPitch { options } => report.figures = min_pitch_check(&mut run, options)?,
         Study::MaxHeadSpeed { options, path } => report.figures = speed_limit(&mut run, &path.0, options)?,
         Study::Trajectory { report_times, .. } | Study::Turnaround { report_times, .. } => {
-            trajectory(&mut run, report_times, progress, &mut report)?
+            let table = trajectory(&mut run, report_times, progress, &mut report)?;
+            report.analytic_check = Some(analytic_check(scene, Ok(&table), &report.states));
         }
-        Study::FirstContact { .. } => contact(&mut run, progress, &mut report)?,
+        Study::FirstContact { .. } => {
+            contact(&mut run, progress, &mut report)?;
+            // The analytic model at the engine's samples, the state at its
+            // contact included; a model that cannot place the chain there
+            // leaves the engine's answer standing, said in the summary.
+            let times: Vec<f64> = report.states.iter().map(|s| s.t).collect();
+            let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head_motion(scene));
+            let table = model.trajectory(&times).map_err(|e| {
+                format!(
+                    "the analytic model cannot run the engine's samples: {}",
+                    model_error(scene, e)
+                )
+            });
+            report.analytic_check = Some(analytic_check(scene, table.as_deref(), &report.states));
+        }
         Study::FastestPassage { .. } => {
             return Err(scene.error(
                 "study",
@@ -230,13 +246,15 @@ fn speed_limit(
     }))
 }
 
-/// Questions 1 and 4: every sample, the rows at the report times.
+/// Questions 1 and 4: every sample, the rows at the report times; returns
+/// the analytic model's table at the same samples, which the run checks
+/// the engine's against.
 fn trajectory(
     run: &mut EngineRun<'_>,
     report_times: &[Second],
     progress: &dyn Fn(f64),
     report: &mut Report,
-) -> Result<(), SceneError> {
+) -> Result<Vec<ChainState>, SceneError> {
     let scene = run.scene;
     let model = AnalyticModel::new(scene.path.as_ref(), &scene.dragon, head_motion(scene));
     if scene.study.refuses_start_overlap() {
@@ -262,7 +280,7 @@ fn trajectory(
             report.rows.extend(rows_at(scene, &st[0]));
         }
     }
-    Ok(())
+    Ok(table)
 }
 
 /// Question 2: the search, then the samples before the contact and the

@@ -10,6 +10,7 @@ use crate::output::SCurveFigures;
 use crate::scene::Scene;
 
 mod analytic;
+mod analytic_check;
 mod checks;
 mod compare;
 mod engine;
@@ -21,6 +22,7 @@ mod report;
 mod turnaround_design;
 
 pub use self::analytic::{run_analytic, run_analytic_cancellable, run_analytic_unsearched};
+pub use self::analytic_check::{ANALYTIC_CHECK_POSITION, ANALYTIC_CHECK_SPEED};
 pub use self::checks::{check_chain, check_continuous, check_start_clear, CHORD_TOLERANCE};
 pub use self::compare::{compare_runs, compare_scene, SceneComparison};
 pub use self::engine::{check_engine_cost, run_engine, run_engine_with_progress, EngineFigures};

@@ -18,6 +18,7 @@ pub fn new_report(scene: &Scene, model: &'static str) -> Report {
         table_contact: crate::output::TableContact::NotSearched,
         figures: StudyFigures::None,
         engine: None,
+        analytic_check: None,
         extra_files: Vec::new(),
         study_plot: None,
         outputs: scene.outputs.clone(),

@@ -307,6 +307,7 @@ pub(crate) mod test_support {
             table_contact: Default::default(),
             figures: crate::output::StudyFigures::None,
             engine: None,
+            analytic_check: None,
             extra_files: Vec::new(),
             study_plot: None,
             outputs: OutputConfig::default(),
