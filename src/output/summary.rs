@@ -253,3 +253,90 @@ pub fn human_summary(report: &Report) -> String {
     }
     s
 }
+
+#[cfg(test)]
+mod tests {
+    use super::{analytic_check_warning, human_summary, summary_json};
+    use crate::compare::ErrorSite;
+    use crate::output::plot::test_support::straight_report;
+    use crate::output::AnalyticCheck;
+
+    fn site(t: f64, handle: usize, error: f64) -> Option<ErrorSite> {
+        Some(ErrorSite {
+            t,
+            handle,
+            error,
+            s: 0.0,
+            curvature: 0.0,
+            curvature_jump_nearby: 0.0,
+        })
+    }
+
+    fn checked(position: f64, speed: f64) -> AnalyticCheck {
+        AnalyticCheck {
+            samples: 3,
+            max_position_error: Some(position),
+            rms_position_error: Some(position / 2.0),
+            max_speed_error: Some(speed),
+            max_position_error_at: site(12.900000000000006, 5, position),
+            max_speed_error_at: site(1.0, 0, speed),
+            position_threshold: 2e-2,
+            speed_threshold: 0.3,
+            reason: None,
+        }
+    }
+
+    /// A model that could not run the samples: `null` figures with the
+    /// reason, no warning, and the reason in the human summary.
+    #[test]
+    fn an_unchecked_table_says_why_and_does_not_warn() {
+        let mut report = straight_report(6, 3);
+        report.model = "engine";
+        report.analytic_check = Some(AnalyticCheck {
+            position_threshold: 2e-2,
+            speed_threshold: 0.3,
+            reason: Some("the analytic model cannot run the engine's samples: boom".into()),
+            ..AnalyticCheck::default()
+        });
+        let json = summary_json(&report);
+        let c = &json["analytic_check"];
+        assert!(
+            c["max_position_error"].is_null() && c["max_speed_error"].is_null(),
+            "{c}"
+        );
+        assert_eq!(c["reason"], "the analytic model cannot run the engine's samples: boom");
+        assert_eq!(analytic_check_warning(&report, "x.ron"), None);
+        assert!(human_summary(&report).contains("not checked: the analytic model cannot run"));
+    }
+
+    /// Within both thresholds (equal counts as within): no warning; past
+    /// one, one line with that figure only; past both, both.
+    #[test]
+    fn the_warning_names_each_figure_past_its_threshold() {
+        let mut report = straight_report(6, 3);
+        report.model = "engine";
+        report.analytic_check = Some(checked(2e-2, 0.3));
+        assert_eq!(analytic_check_warning(&report, "x.ron"), None);
+        report.analytic_check = Some(checked(2.5e-2, 0.1));
+        let w = analytic_check_warning(&report, "x.ron").unwrap();
+        assert!(
+            w.starts_with("warning: x.ron: the engine table is off the analytic model by 2.500e-2 m in position at t = 12.9 s, handle 5 (tail) (threshold 0.02 m) over its 3 samples"),
+            "{w}"
+        );
+        assert!(!w.contains("in speed"), "{w}");
+        report.analytic_check = Some(checked(1e-3, 0.5));
+        let w = analytic_check_warning(&report, "x.ron").unwrap();
+        assert!(
+            w.contains("by 5.000e-1 m/s in speed at t = 1 s, handle 0 (head) (threshold 0.3 m/s)"),
+            "{w}"
+        );
+        assert!(!w.contains("in position"), "{w}");
+        report.analytic_check = Some(checked(1.0, f64::NAN));
+        let w = analytic_check_warning(&report, "x.ron").unwrap();
+        assert!(
+            w.contains("in position") && w.contains(" and by NaN m/s in speed"),
+            "{w}"
+        );
+        assert!(!w.contains('\n'), "one line: {w}");
+    }
+}
