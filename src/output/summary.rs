@@ -2,7 +2,6 @@
 
 use super::{AnalyticCheck, Report, SearchStop, TableContact};
 use crate::compare::ErrorSite;
-use crate::numeric::readable;
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
 
@@ -10,7 +9,10 @@ use std::fmt::Write as _;
 /// contact study, `collision_time` (s) and `colliding_boards` (from 1),
 /// for a table of free motion (`Trajectory`, `Turnaround`) `first_contact`
 /// (`{"t": s, "boards": [from 1, from 1], "at_start": bool}` or `null`),
-/// then the study's figures and the engine's, by their names.
+/// then the study's figures and the engine's, by their names, and for an
+/// engine run that samples a trajectory `analytic_check` (its samples
+/// against the analytic model's: `max_position_error`,
+/// `max_speed_error` and where they occurred, as `compare` names them).
 pub fn summary_json(report: &Report) -> Value {
     let mut m = Map::new();
     m.insert("scene".into(), json!(report.scene));
@@ -139,14 +141,14 @@ pub fn analytic_check_warning(report: &Report, file: &str) -> Option<String> {
         off.push(format!(
             "{e:.3e} m in position{} (threshold {} m)",
             at(c.max_position_error_at),
-            readable(c.position_threshold)
+            c.position_threshold
         ));
     }
     if let (true, Some(e)) = (c.speed_off(), c.max_speed_error) {
         off.push(format!(
             "{e:.3e} m/s in speed{} (threshold {} m/s)",
             at(c.max_speed_error_at),
-            readable(c.speed_threshold)
+            c.speed_threshold
         ));
     }
     (!off.is_empty()).then(|| {
