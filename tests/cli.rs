@@ -294,6 +294,59 @@ fn animate_writes_one_self_contained_page() {
 }
 
 #[test]
+fn animate_and_render_never_write_over_their_scene_or_a_name_of_another_kind() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write_scene(dir.path(), "tiny.ron", TINY);
+    let refused = |args: &[&str], needle: &str| {
+        cargo_bin_cmd!("benchdragon")
+            .current_dir(dir.path())
+            .args(args)
+            .assert()
+            .failure()
+            .code(1)
+            .stderr(predicate::str::contains("panicked").not())
+            .stderr(predicate::str::contains(needle));
+    };
+    // The page must be named .html: the scene itself, or any other name, is refused.
+    refused(&["animate", "tiny.ron", "-o", "tiny.ron"], "must end in .html");
+    refused(&["animate", "tiny.ron", "-o", "page.txt"], "must end in .html");
+    assert!(!dir.path().join("page.txt").exists());
+    // A scene whose name is the output's, reached however the name is written.
+    std::fs::copy(&scene, dir.path().join("s.html")).unwrap();
+    std::fs::copy(&scene, dir.path().join("s.svg")).unwrap();
+    std::fs::create_dir(dir.path().join("sub")).unwrap();
+    std::os::unix::fs::symlink("s.html", dir.path().join("link.html")).unwrap();
+    for out in ["s.html", "./s.html", "sub/../s.html", "link.html"] {
+        refused(
+            &["animate", "s.html", "-o", out],
+            "that this command reads; not replaced",
+        );
+    }
+    refused(
+        &["render", "s.svg", "-o", "sub/../s.svg"],
+        "that this command reads; not replaced",
+    );
+    for name in ["tiny.ron", "s.html", "s.svg"] {
+        assert_eq!(
+            std::fs::read_to_string(dir.path().join(name)).unwrap(),
+            TINY,
+            "{name} was touched"
+        );
+    }
+    // Another page beside the scene is written, and written again.
+    for _ in 0..2 {
+        cargo_bin_cmd!("benchdragon")
+            .current_dir(dir.path())
+            .args(["animate", "s.html", "-o", "page.HTML"])
+            .assert()
+            .success();
+    }
+    assert!(std::fs::read_to_string(dir.path().join("page.HTML"))
+        .unwrap()
+        .contains("<canvas"));
+}
+
+#[test]
 fn run_writes_pictures_and_the_animation_when_asked() {
     let dir = tempfile::tempdir().unwrap();
     let scene = write_scene(dir.path(), "tiny.ron", TINY);

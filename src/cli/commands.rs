@@ -8,7 +8,7 @@ use crate::cancel::CancelToken;
 use crate::numeric::readable;
 use crate::output::{
     analytic_check_warning, animation_html, check_name, check_out_folder, comparison_files, contact_disagreement,
-    dragon_picture, file_target, human_comparison, human_summary, report_animation, scene_files, summary_json,
+    dragon_picture, human_comparison, human_summary, output_file_target, report_animation, scene_files, summary_json,
     table_contact_warning, write_file_atomic, write_report, write_reports, Animation, AnimationModel, DragonPicture,
     FileOptions, ImageFormat, ReportFolder, DEFAULT_PICTURE_SIZE,
 };
@@ -130,7 +130,7 @@ pub(super) fn compare(scene: &Path, out: &Path, json: bool, quiet: bool) -> anyh
 pub(super) fn render(scene: &Path, time: Option<f64>, out: &Path) -> anyhow::Result<()> {
     let format = ImageFormat::from_path(out)
         .with_context(|| format!("--out {}: the picture's name must end in .svg or .png", out.display()))?;
-    file_target(out).context("--out")?;
+    output_file_target(out, &[scene]).context("--out")?;
     let scene = load_scene(scene)?;
     let (state, highlight) = match time {
         Some(t) => {
@@ -171,7 +171,10 @@ pub(super) fn render(scene: &Path, time: Option<f64>, out: &Path) -> anyhow::Res
 
 /// `animate`: the page that plays a scene (with the engine over it).
 pub(super) fn animate(scene: &Path, out: &Path, engine: bool) -> anyhow::Result<()> {
-    file_target(out).context("--out")?;
+    if !out.extension().is_some_and(|e| e.eq_ignore_ascii_case("html")) {
+        anyhow::bail!("--out {}: the page's name must end in .html", out.display());
+    }
+    output_file_target(out, &[scene]).context("--out")?;
     let scene = load_scene(scene)?;
     if engine {
         check_engine_cost(&scene)?;

@@ -8,6 +8,9 @@
 //! - A folder, device, FIFO or socket is refused: renaming over it would
 //!   replace it (as root, `/dev/null` would become a regular file).
 //! - An existing file keeps its permissions; a new one gets 0644.
+//! - A file the command reads (the scene) is refused ([`output_file_target`]):
+//!   compared as canonical paths, so `./s.html`, `dir/../s.html` and a link
+//!   to the scene are all the scene.
 
 use super::dir::{io, kind, OutputError};
 use std::path::{Path, PathBuf};
@@ -60,6 +63,27 @@ pub fn file_target(path: &Path) -> Result<PathBuf, OutputError> {
             }
         }
         Err(e) => return Err(io(&target)(e)),
+    }
+    Ok(target)
+}
+
+/// [`file_target`], and not one of `inputs` (the files the command reads:
+/// the scene): the target and each input are compared as canonical paths,
+/// so a name that reaches the scene by `..`, `.` or a symbolic link is the
+/// scene. An input that cannot be resolved (missing) is no file to protect;
+/// a target that does not exist yet is none of them.
+pub fn output_file_target(path: &Path, inputs: &[&Path]) -> Result<PathBuf, OutputError> {
+    let target = file_target(path)?;
+    let Ok(written) = std::fs::canonicalize(&target) else {
+        return Ok(target);
+    };
+    for input in inputs {
+        if std::fs::canonicalize(input).is_ok_and(|i| i == written) {
+            return Err(OutputError::NotOurs {
+                path: path.to_path_buf(),
+                why: format!("is the file {} that this command reads", input.display()),
+            });
+        }
     }
     Ok(target)
 }
@@ -128,5 +152,29 @@ mod tests {
         assert!(e.to_string().contains("is a device"), "{e}");
         let e = write_file_atomic(&dir.path().join("no/such/x.svg"), b"x").unwrap_err();
         assert!(e.to_string().contains("no such folder"), "{e}");
+    }
+
+    #[test]
+    fn an_input_is_refused_however_it_is_named() {
+        let dir = tempfile::tempdir().unwrap();
+        let scene = dir.path().join("s.html");
+        std::fs::write(&scene, b"Scene()").unwrap();
+        std::fs::create_dir(dir.path().join("sub")).unwrap();
+        let link = dir.path().join("link.html");
+        std::os::unix::fs::symlink(&scene, &link).unwrap();
+        for name in [
+            scene.clone(),
+            dir.path().join("sub/../s.html"),
+            dir.path().join("./s.html"),
+            link,
+        ] {
+            let e = output_file_target(&name, &[&scene]).unwrap_err();
+            assert!(e.to_string().contains("that this command reads; not replaced"), "{e}");
+        }
+        let other = dir.path().join("page.html");
+        assert_eq!(output_file_target(&other, &[&scene]).unwrap(), other);
+        std::fs::write(&other, b"old").unwrap();
+        assert_eq!(output_file_target(&other, &[&scene]).unwrap(), other);
+        assert_eq!(std::fs::read(&scene).unwrap(), b"Scene()");
     }
 }
