@@ -347,6 +347,62 @@ fn animate_and_render_never_write_over_their_scene_or_a_name_of_another_kind() {
 }
 
 #[test]
+fn a_name_svg_cannot_hold_is_refused_and_every_svg_written_is_xml() {
+    let dir = tempfile::tempdir().unwrap();
+    let pictures = TINY.replace(
+        r#"xlsx: "result1")"#,
+        r#"xlsx: "result1", pictures: Some(Svg), animation: true)"#,
+    );
+    // Control characters (written as RON escapes), a noncharacter, and a
+    // file stem with a control character when the scene has no name.
+    for (file, name) in [
+        ("ctl.ron", r#"name: "bad\u{1}name","#),
+        ("del.ron", r#"name: "bad\u{7f}","#),
+        ("tab.ron", r#"name: "one\ttwo","#),
+        ("nonchar.ron", r#"name: "x\u{fffe}","#),
+        ("stem\u{1b}[31m.ron", ""),
+    ] {
+        let text = pictures.replace(r#"name: "tiny","#, name);
+        let scene = write_scene(dir.path(), file, &text);
+        let out = dir.path().join("out");
+        cargo_bin_cmd!("benchdragon")
+            .args(["run", scene.to_str().unwrap(), "--out", out.to_str().unwrap()])
+            .assert()
+            .failure()
+            .code(1)
+            .stderr(predicate::str::contains("panicked").not())
+            .stderr(predicate::str::contains("field `name`"))
+            .stderr(predicate::str::contains(", at character "));
+        assert!(!out.exists(), "{file}: a refused scene wrote files");
+    }
+    // What XML escapes is kept, and every picture written parses as XML.
+    let text = pictures.replace(r#"name: "tiny","#, r#"name: "a & <b> \"c\" 'd' ]]> é 龙 \u{10348}","#);
+    let scene = write_scene(dir.path(), "escaped.ron", &text);
+    let out = dir.path().join("out");
+    cargo_bin_cmd!("benchdragon")
+        .args(["run", scene.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"])
+        .assert()
+        .success();
+    let mut svgs = 0;
+    for entry in std::fs::read_dir(out.join("escaped")).unwrap() {
+        let p = entry.unwrap().path();
+        if p.extension().is_some_and(|e| e == "svg") {
+            let text = std::fs::read_to_string(&p).unwrap();
+            let doc = roxmltree::Document::parse(&text).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+            svgs += 1;
+            if p.ends_with("dragon_start.svg") {
+                let titled = doc.descendants().any(|n| {
+                    n.text()
+                        .is_some_and(|t| t.contains("a & <b> \"c\" 'd' ]]> é 龙 \u{10348}"))
+                });
+                assert!(titled, "the title is not in {}", p.display());
+            }
+        }
+    }
+    assert_eq!(svgs, 4, "dragon_start, dragon_end, trajectories, speeds");
+}
+
+#[test]
 fn run_writes_pictures_and_the_animation_when_asked() {
     let dir = tempfile::tempdir().unwrap();
     let scene = write_scene(dir.path(), "tiny.ron", TINY);

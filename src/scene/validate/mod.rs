@@ -74,6 +74,11 @@ impl Checker<'_> {
     }
 
     fn scene(&self, c: SceneConfig) -> Result<Scene, SceneError> {
+        let stem = FsPath::new(self.file)
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "scene".into());
+        let name = self.name(c.name.as_deref(), &stem)?;
         let dragon = self.dragon(&c.dragon)?;
         let scurve = self.scurve(&c.path)?;
         let turnaround = match &scurve {
@@ -111,13 +116,9 @@ impl Checker<'_> {
         }
         self.outputs(&c.outputs, times.len(), dragon.handle_count())?;
         let engine = self.engine(&c.engine, dragon.board_count())?;
-        let stem = FsPath::new(self.file)
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_else(|| "scene".into());
         Ok(Scene {
             file: self.file.to_string(),
-            name: c.name.clone().unwrap_or_else(|| stem.clone()),
+            name,
             stem,
             source: self.source.to_string(),
             dragon,
@@ -135,6 +136,44 @@ impl Checker<'_> {
             turn_field: turn_field(&c.path),
             path_end: path_end(&c.path),
         })
+    }
+
+    /// The scene's title, `name` or else the file's `stem`: one line of
+    /// text with no control character (U+0000–U+001F, tab and newline
+    /// included, U+007F–U+009F) and neither U+FFFE nor U+FFFF. The title
+    /// goes into the pictures' SVG, the animation page and the summaries,
+    /// and XML cannot hold most of these at all (an SVG with U+0001 in its
+    /// title is not XML); a terminal acts on the rest.
+    fn name(&self, name: Option<&str>, stem: &str) -> Result<String, SceneError> {
+        let text = name.unwrap_or(stem);
+        if let Some((i, c)) = text
+            .chars()
+            .enumerate()
+            .find(|&(_, c)| c.is_control() || c == '\u{fffe}' || c == '\u{ffff}')
+        {
+            let what = match name {
+                Some(_) => "the name".to_string(),
+                None => format!("the default name, the file's stem {stem:?},"),
+            };
+            let fix = match name {
+                Some(_) => "write it without (a name is one line of text; SVG and XML cannot hold such characters)",
+                None => "give the scene a `name`, or rename the file (SVG and XML cannot hold such characters)",
+            };
+            return Err(self.err(
+                "name",
+                format!(
+                    "{what} holds U+{:04X}, {}, at character {}; {fix}",
+                    c as u32,
+                    if c.is_control() {
+                        "a control character"
+                    } else {
+                        "a noncharacter"
+                    },
+                    i + 1
+                ),
+            ));
+        }
+        Ok(text.to_string())
     }
 
     /// The sample times of the time span: `start`, every `step`, and `end`;
