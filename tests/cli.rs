@@ -403,6 +403,46 @@ fn a_name_svg_cannot_hold_is_refused_and_every_svg_written_is_xml() {
 }
 
 #[test]
+fn a_negative_zero_is_written_as_zero_in_the_json() {
+    let dir = tempfile::tempdir().unwrap();
+    // A span from -0.0: every report row at its start has t = -0.0.
+    let text = TINY
+        .replace("start: 0.0, end: 10.0", "start: -0.0, end: 10.0")
+        .replace("report_times: [0.0, 10.0]", "report_times: [-0.0, 10.0]");
+    let scene = write_scene(dir.path(), "negzero.ron", &text);
+    let out = dir.path().join("out");
+    let stdout = cargo_bin_cmd!("benchdragon")
+        .args([
+            "run",
+            scene.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--json",
+            "-q",
+        ])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let line = String::from_utf8(stdout).unwrap();
+    let file = std::fs::read_to_string(out.join("negzero/summary.json")).unwrap();
+    fn negative_zeros(v: &serde_json::Value) -> usize {
+        match v {
+            serde_json::Value::Number(n) => usize::from(n.as_f64().is_some_and(|x| x == 0.0 && x.is_sign_negative())),
+            serde_json::Value::Array(a) => a.iter().map(negative_zeros).sum(),
+            serde_json::Value::Object(o) => o.values().map(negative_zeros).sum(),
+            _ => 0,
+        }
+    }
+    for json in [&line, &file] {
+        let v: serde_json::Value = serde_json::from_str(json.trim()).unwrap();
+        assert_eq!(negative_zeros(&v), 0, "{json}");
+        assert_eq!(v["report"][0]["t"].to_string(), "0.0");
+    }
+}
+
+#[test]
 fn run_writes_pictures_and_the_animation_when_asked() {
     let dir = tempfile::tempdir().unwrap();
     let scene = write_scene(dir.path(), "tiny.ron", TINY);

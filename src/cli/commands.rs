@@ -8,7 +8,8 @@ use crate::cancel::CancelToken;
 use crate::numeric::readable;
 use crate::output::{
     analytic_check_warning, animation_html, check_name, check_out_folder, comparison_files, contact_disagreement,
-    dragon_picture, human_comparison, human_summary, output_file_target, report_animation, scene_files, summary_json,
+    dragon_picture, human_comparison, human_summary, json_value, output_file_target, report_animation, scene_files,
+    summary_json,
     table_contact_warning, write_file_atomic, write_report, write_reports, Animation, AnimationModel, DragonPicture,
     FileOptions, ImageFormat, ReportFolder, DEFAULT_PICTURE_SIZE,
 };
@@ -121,7 +122,7 @@ pub(super) fn compare(scene: &Path, out: &Path, json: bool, quiet: bool) -> anyh
         eprintln!("{warning}");
     }
     if json {
-        println!("{}", serde_json::json!(c.summary));
+        println!("{}", json_value(&c.summary));
     }
     Ok(())
 }

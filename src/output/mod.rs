@@ -53,7 +53,7 @@ pub use self::plot::{
 };
 pub use self::profile::{profile_csv, ProfileRow};
 pub use self::scan::scan_csv;
-pub use self::summary::{analytic_check_warning, human_summary, summary_json, table_contact_warning};
+pub use self::summary::{analytic_check_warning, human_summary, json_value, summary_json, table_contact_warning};
 pub use self::table::{ContactReport, Report, ReportRow, SearchStop, TableContact};
 pub use self::xlsx::{contact_workbook, trajectory_workbook};
 // For `serve`'s drawings: the same path samples and frame choice as the animation page.

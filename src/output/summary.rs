@@ -63,7 +63,30 @@ pub fn summary_json(report: &Report) -> Value {
     if let Some(loads) = super::loads_summary(report) {
         m.insert("loads".into(), loads);
     }
-    Value::Object(m)
+    let mut v = Value::Object(m);
+    unsigned_zeros(&mut v);
+    v
+}
+
+/// `value` as JSON with every signed zero written `0.0`: serde_json
+/// writes `-0.0` for a negative zero (a `time.start` of `-0.0`, a product
+/// of a zero and a negative number), which is 0 and reads as a bug.
+pub fn json_value<T: serde::Serialize>(value: &T) -> Value {
+    let mut v = serde_json::to_value(value).expect("summaries hold only numbers, strings and lists");
+    unsigned_zeros(&mut v);
+    v
+}
+
+/// Replaces every `-0.0` in `v` by `0.0`; no other number changes.
+fn unsigned_zeros(v: &mut Value) {
+    match v {
+        Value::Number(n) if n.as_f64().is_some_and(|x| x == 0.0 && x.is_sign_negative()) => {
+            *v = Value::from(0.0);
+        }
+        Value::Array(a) => a.iter_mut().for_each(unsigned_zeros),
+        Value::Object(o) => o.values_mut().for_each(unsigned_zeros),
+        _ => {}
+    }
 }
 
 /// The study's figures and the engine's, as `summary.json`'s top-level keys.
@@ -193,10 +216,10 @@ fn analytic_check_line(c: &AnalyticCheck) -> String {
 }
 
 /// `value` as a `summary.json` file: pretty JSON, keys in alphabetical
-/// order at every level, and a final newline.
+/// order at every level, no `-0.0` ([`json_value`]), and a final newline.
 pub fn json_file<T: serde::Serialize>(value: &T) -> Vec<u8> {
     // Through a `Value`, whose maps keep their keys sorted.
-    let value = serde_json::to_value(value).expect("summaries hold only numbers, strings and lists");
+    let value = json_value(value);
     let mut json = serde_json::to_vec_pretty(&value).expect("a JSON value always serialises");
     json.push(b'\n');
     json
@@ -258,7 +281,7 @@ pub fn human_summary(report: &Report) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::{analytic_check_warning, human_summary, summary_json};
+    use super::*;
     use crate::compare::ErrorSite;
     use crate::output::plot::test_support::straight_report;
     use crate::output::AnalyticCheck;
@@ -340,5 +363,17 @@ mod tests {
             "{w}"
         );
         assert!(!w.contains('\n'), "one line: {w}");
+    }
+
+    #[test]
+    fn a_negative_zero_is_written_as_zero_and_nothing_else_changes() {
+        let v = json!({"t": -0.0, "rows": [{"x": -0.0, "y": -1e-300, "n": 0}], "z": 0.0, "i": -3});
+        let text = String::from_utf8(json_file(&v)).unwrap();
+        assert!(!text.contains("-0.0"), "{text}");
+        let back: Value = serde_json::from_str(&text).unwrap();
+        assert_eq!(back["t"].as_f64().map(f64::is_sign_positive), Some(true));
+        assert_eq!(back["rows"][0]["y"], json!(-1e-300));
+        assert_eq!(back["rows"][0]["n"], json!(0));
+        assert_eq!(back["i"], json!(-3));
     }
 }
