@@ -443,6 +443,42 @@ fn a_negative_zero_is_written_as_zero_in_the_json() {
 }
 
 #[test]
+fn a_sweep_refuses_a_field_set_twice() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write_scene(dir.path(), "tiny.ron", TINY);
+    let out = dir.path().join("out");
+    let sweep = |sets: &[&str]| {
+        let mut args = vec!["sweep", scene.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"];
+        for set in sets {
+            args.extend(["--set", set]);
+        }
+        cargo_bin_cmd!("benchdragon").args(args).assert()
+    };
+    for (sets, needle) in [
+        (
+            ["path.pitch=0.5,0.6", "path.pitch=0.55"],
+            "--set path.pitch: is given twice; give each field one --set",
+        ),
+        (
+            ["path.pitch=0.5", "path.Spiral.pitch=0.55"],
+            "--set path.Spiral.pitch: sets the field `path.Spiral.pitch`, as --set path.pitch does",
+        ),
+    ] {
+        sweep(&sets)
+            .failure()
+            .code(1)
+            .stderr(predicate::str::contains("panicked").not())
+            .stderr(predicate::str::contains(needle));
+        let left: Vec<_> = std::fs::read_dir(&out).map(|d| d.collect()).unwrap_or_default();
+        assert!(left.is_empty(), "a refused sweep left files: {left:?}");
+    }
+    // Two fields make a grid, as before.
+    sweep(&["path.pitch=0.5,0.6", "head.speed=1,2"]).success();
+    let csv = std::fs::read_to_string(out.join("tiny-sweep/sweep.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 4);
+}
+
+#[test]
 fn run_writes_pictures_and_the_animation_when_asked() {
     let dir = tempfile::tempdir().unwrap();
     let scene = write_scene(dir.path(), "tiny.ron", TINY);

@@ -26,7 +26,7 @@ pub use self::limits::{
 };
 pub use self::load::{load_scene, parse_config, parse_scene};
 pub use self::locate::locate_field;
-pub use self::overrides::{apply_overrides, parse_set, Override, MAX_SWEEP_VALUES};
+pub use self::overrides::{apply_overrides, check_distinct_fields, parse_set, Override, MAX_SWEEP_VALUES};
 pub use self::source::read_scene_file;
 pub use self::validate::{check_scene, MAX_BOARDS, MAX_SIZE, MAX_TABLE_CELLS, MIN_SIZE};
 /// The `outputs` section's types belong to the writers; re-exported here

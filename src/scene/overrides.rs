@@ -110,6 +110,64 @@ pub fn apply_overrides(config: &SceneConfig, sets: &[(String, f64)]) -> Result<S
     serde_json::from_value(v).map_err(|e| (first(), e.to_string()))
 }
 
+/// Checks that no two of `fields` (dotted, as [`apply_overrides`] takes
+/// them) reach the same number of `config`: the same name twice, or two
+/// names of one field (`path.pitch` and `path.Spiral.pitch`). Otherwise
+/// the last would silently win while the sweep reported both. An error is
+/// `(field, what is wrong)` for the later one; a field that reaches
+/// nothing is left to [`apply_overrides`].
+pub fn check_distinct_fields(config: &SceneConfig, fields: &[&str]) -> Result<(), (String, String)> {
+    let Ok(v) = serde_json::to_value(config) else {
+        return Ok(());
+    };
+    let mut seen: Vec<(&str, Vec<&str>)> = Vec::with_capacity(fields.len());
+    for &field in fields {
+        let Some(place) = place_of(&v, field) else {
+            continue;
+        };
+        if let Some((earlier, _)) = seen.iter().find(|(_, p)| *p == place) {
+            let why = if *earlier == field {
+                "is given twice".to_string()
+            } else {
+                format!("sets the field `{}`, as --set {earlier} does", place.join("."))
+            };
+            return Err((
+                field.to_string(),
+                format!(
+                    "{why}; give each field one --set, with all its values in it (a list A,B,C or a range \
+                     START:END:STEP)"
+                ),
+            ));
+        }
+        seen.push((field, place));
+    }
+    Ok(())
+}
+
+/// The keys `field` takes through `node` to the value it names, enum
+/// variants included (`path.pitch` → `path`, `Spiral`, `pitch`), as
+/// [`descend`] goes; `None` where it reaches nothing.
+fn place_of<'a>(mut node: &'a Value, field: &str) -> Option<Vec<&'a str>> {
+    let mut keys = Vec::new();
+    for part in field.split('.') {
+        loop {
+            let obj = node.as_object()?;
+            if let Some((k, child)) = obj.get_key_value(part) {
+                keys.push(k.as_str());
+                node = child;
+                break;
+            }
+            if obj.len() != 1 {
+                return None;
+            }
+            let (k, inner) = obj.iter().next()?;
+            keys.push(k.as_str());
+            node = inner;
+        }
+    }
+    Some(keys)
+}
+
 /// The child `key` of `node`, looking through enum variants ({"Spiral": {..}}).
 fn descend<'a>(node: &'a mut Value, key: &str) -> Option<&'a mut Value> {
     let obj = node.as_object_mut()?;
@@ -142,5 +200,25 @@ mod tests {
         assert!(parse_set("path.pitch=1:0:0.1").is_err());
         assert!(parse_set("path.pitch=nan").is_err());
         assert!(parse_set("path.pitch=0:1e300:1e-300").unwrap_err().contains("at most"));
+    }
+
+    #[test]
+    fn a_field_set_twice_under_any_of_its_names_is_refused() {
+        let config = crate::scene::parse_config(
+            "Scene(dragon: Standard(), path: Spiral(pitch: 0.55), head: (start: Turn(16.0)), \
+             time: (start: 0.0, end: 1.0, step: 1.0), study: Trajectory())",
+            "t.ron",
+        )
+        .unwrap();
+        check_distinct_fields(&config, &["path.pitch", "head.speed", "no.such"]).unwrap();
+        let (field, why) = check_distinct_fields(&config, &["path.pitch", "head.speed", "path.pitch"]).unwrap_err();
+        assert_eq!(field, "path.pitch");
+        assert!(why.starts_with("is given twice; give each field one --set"), "{why}");
+        let (field, why) = check_distinct_fields(&config, &["path.pitch", "path.Spiral.pitch"]).unwrap_err();
+        assert_eq!(field, "path.Spiral.pitch");
+        assert!(
+            why.starts_with("sets the field `path.Spiral.pitch`, as --set path.pitch does"),
+            "{why}"
+        );
     }
 }

@@ -76,6 +76,14 @@ pub enum SweepError {
         /// What is wrong, naming the field the models blame.
         message: String,
     },
+    /// Two `--set`s of one field.
+    #[error("--set {field}: {message}")]
+    SetTwice {
+        /// The later `--set`'s field, as given.
+        field: String,
+        /// What is wrong.
+        message: String,
+    },
     /// `--shard` cannot be used.
     #[error(transparent)]
     Shard(#[from] ShardError),

@@ -22,7 +22,7 @@
 use super::shard_file::{io, point_line, read_header, read_shard, ShardFileError, ShardHeader};
 use super::{grid_size, run_point, Shard, SweepError};
 use crate::output::kind;
-use crate::scene::{parse_config, Override, SceneConfig};
+use crate::scene::{check_distinct_fields, parse_config, Override, SceneConfig};
 use rayon::prelude::*;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
@@ -195,6 +195,8 @@ pub fn run_shard(
     let grid = grid_size(overrides)?;
     let shard = shard.check(grid)?;
     let base = parse_config(source, file)?;
+    let fields: Vec<&str> = overrides.iter().map(|o| o.field.as_str()).collect();
+    check_distinct_fields(&base, &fields).map_err(|(field, message)| SweepError::SetTwice { field, message })?;
     let header = ShardHeader::new(source, overrides, grid, shard);
     let made = sweep_folder(dir)?;
     let path = dir.join(shard.file_name());
