@@ -124,6 +124,33 @@ fn a_non_finite_number_is_refused() {
 }
 
 #[test]
+fn a_step_the_times_cannot_resolve_is_refused() {
+    // A head slow enough to stay on the spiral until t = 1e16 s, where a
+    // double steps by 2 s: 1e16 + 1 is 1e16, and the samples collapse.
+    let slow = TINY.replace("speed: 1.0", "speed: 1e-17");
+    fails_with(
+        &slow.replace(
+            "time: (start: 0.0, end: 10.0, step: 1.0)",
+            "time: (start: 1e16, end: 10000000000000010.0, step: 1.0)",
+        ),
+        &[
+            "bad.ron:7:",
+            "field `time.step`: a step of 1 s is below the resolution of times",
+            "at least 1e-12 × |t| = 1.00e4 s",
+            "(time.start + step = 1e16 s)",
+        ],
+    );
+    // Distinct, but below 1e-12 × |t|: unevenly spaced samples.
+    fails_with(
+        &slow.replace(
+            "time: (start: 0.0, end: 10.0, step: 1.0)",
+            "time: (start: 1e6, end: 1000000.000001, step: 1e-7)",
+        ),
+        &["bad.ron:7:", "field `time.step`", "at least 1e-12 × |t| = 1.00e-6 s"],
+    );
+}
+
+#[test]
 fn a_non_positive_spacing_is_refused() {
     fails_with(
         &TINY.replace("Standard(body_count: 3)", "Standard(body_count: 3, hole_offset: 1.2)"),

@@ -277,6 +277,37 @@ pub(crate) fn scurve(pitch: Meter, circle_radius: Meter, entry_radius: Option<Me
     Ok(())
 }
 
+/// Smallest `time.step` relative to the largest |time| of the span. A
+/// double resolves times near t to 2.2e-16·|t|: at a step below it the
+/// sample times collapse (1e16 + 1 is 1e16), and just above it they are
+/// unevenly spaced. At 1e-12·|t| every sample time is placed to 2e-4 of the
+/// step or better, and no scene of seconds to days comes near it (a year,
+/// 3.2e7 s, allows steps of 32 µs).
+pub const TIME_RESOLUTION: f64 = 1e-12;
+
+/// The sample times of a span from `t_start` to `t_end` every `step` are
+/// distinct and placed well: `step` is at least [`TIME_RESOLUTION`] × the
+/// largest |time| (only a span of one sample, `t_end` = `t_start`, has no
+/// step to resolve).
+pub(crate) fn time_step(step: Second, t_start: Second, t_end: Second) -> Result<(), Problem> {
+    let t = t_start.abs().max(t_end.abs());
+    let least = TIME_RESOLUTION * t;
+    if t_end > t_start && (step < least || t_start + step == t_start) {
+        return Err((
+            "time.step",
+            format!(
+                "a step of {} s is below the resolution of times up to |t| = {} s: at least {TIME_RESOLUTION:e} \
+                 × |t| = {least:.2e} s, else double precision places the samples unevenly or as one time \
+                 (time.start + step = {} s)",
+                readable(step),
+                readable(t),
+                readable(t_start + step)
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// The head's RK4 grid is bounded.
 pub(crate) fn rk4_steps(step: Second, t_start: Second, t_end: Second) -> Result<(), Problem> {
     let n = t_end.abs().max(t_start.abs()) / step;

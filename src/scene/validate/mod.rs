@@ -182,6 +182,7 @@ impl Checker<'_> {
         let start = self.num("time.start", t.start, true, "")?;
         let end = self.num("time.end", t.end, t.end >= t.start, "must not be before time.start")?;
         let step = self.num("time.step", t.step, t.step > 0.0, "must be > 0 s")?;
+        self.limit(limits::time_step(step, start, end))?;
         let count = ((end - start) / step + 1e-9).floor() + 1.0;
         if count * dragon.handle_count() as f64 > MAX_TABLE_CELLS as f64 {
             return Err(self.err(
