@@ -506,6 +506,42 @@ fn a_sweep_refuses_a_field_set_twice() {
 }
 
 #[test]
+fn an_out_that_leaves_a_missing_folder_by_dotdot_makes_no_folder() {
+    let dir = tempfile::tempdir().unwrap();
+    write_scene(dir.path(), "tiny.ron", TINY);
+    let bench = |args: &[&str]| {
+        cargo_bin_cmd!("benchdragon")
+            .current_dir(dir.path())
+            .args(args)
+            .assert()
+    };
+    for out in ["o3/../o4", "./o3/../o4", "x/o3/../../o4"] {
+        for args in [
+            vec!["run", "tiny.ron", "--out", out, "-q"],
+            vec!["sweep", "tiny.ron", "--set", "head.speed=1,2", "--out", out, "-q"],
+        ] {
+            bench(&args)
+                .failure()
+                .code(1)
+                .stderr(predicate::str::contains("panicked").not())
+                .stderr(predicate::str::contains(format!("--out: {out}: ")))
+                .stderr(predicate::str::contains("does not exist, and reaching `..` from it"));
+            let mut left: Vec<_> = std::fs::read_dir(dir.path())
+                .unwrap()
+                .map(|e| e.unwrap().file_name().into_string().unwrap())
+                .collect();
+            left.sort();
+            assert_eq!(left, ["tiny.ron"], "{args:?} made folders");
+        }
+    }
+    // Through a folder that exists, `..` is as good as any path.
+    std::fs::create_dir(dir.path().join("o3")).unwrap();
+    bench(&["run", "tiny.ron", "--out", "o3/../o4", "-q"]).success();
+    assert!(dir.path().join("o4/tiny/summary.json").is_file());
+    assert_eq!(std::fs::read_dir(dir.path().join("o3")).unwrap().count(), 0);
+}
+
+#[test]
 fn run_writes_pictures_and_the_animation_when_asked() {
     let dir = tempfile::tempdir().unwrap();
     let scene = write_scene(dir.path(), "tiny.ron", TINY);

@@ -36,9 +36,12 @@ pub fn check_name(name: &str) -> Result<(), OutputError> {
 }
 
 /// Checks that `out` is a folder or can be made one (it is not a file, and
-/// nothing on the way to it is a file). Costs a few `stat`s; call it before
-/// any work.
+/// nothing on the way to it is a file), and that making it makes no folder
+/// outside it: a `..` after a folder that does not exist (`o3/../o4` with no
+/// `o3`) is refused, since making the path would leave `o3` behind, empty.
+/// Costs a few `stat`s; call it before any work.
 pub fn check_out_folder(out: &Path) -> Result<(), OutputError> {
+    check_no_missing_parent(out)?;
     let mut p = Some(out);
     while let Some(dir) = p {
         if dir.as_os_str().is_empty() {
@@ -66,6 +69,33 @@ pub fn check_out_folder(out: &Path) -> Result<(), OutputError> {
             }
             Err(e) => return Err(io(dir)(e)),
         }
+    }
+    Ok(())
+}
+
+/// Refuses a `..` in `out` that follows a folder that does not exist (see
+/// [`check_out_folder`]).
+fn check_no_missing_parent(out: &Path) -> Result<(), OutputError> {
+    use std::path::Component;
+    let mut prefix = std::path::PathBuf::new();
+    for c in out.components() {
+        if c == Component::ParentDir && !prefix.as_os_str().is_empty() {
+            match std::fs::metadata(&prefix) {
+                Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                    return Err(OutputError::NotAFolder {
+                        path: out.to_path_buf(),
+                        why: format!(
+                            "{} does not exist, and reaching `..` from it would make it only to leave it behind, \
+                             empty; give the folder without `..`",
+                            prefix.display()
+                        ),
+                    })
+                }
+                // A file on the way is the check below's to name; a folder is fine.
+                _ => {}
+            }
+        }
+        prefix.push(c);
     }
     Ok(())
 }
