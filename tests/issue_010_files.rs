@@ -134,18 +134,19 @@ fn render_and_animate_write_through_links_and_refuse_fifos_folders_and_dangling_
     );
     assert!(std::fs::read_to_string(&real).unwrap().contains("<html"));
 
-    let fifo = dir.path().join("fifo.svg");
-    assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success());
-    let dangling = dir.path().join("dangling.svg");
-    std::os::unix::fs::symlink(dir.path().join("nothing"), &dangling).unwrap();
-    let folder = dir.path().join("folder.svg");
-    std::fs::create_dir(&folder).unwrap();
-    for (target, why) in [
-        (&fifo, "is a FIFO, not a regular file"),
-        (&dangling, "symbolic link to nothing"),
-        (&folder, "is a folder, not a regular file"),
-    ] {
-        for sub in ["render", "animate"] {
+    // Each command's own kind of name (animate -o must end in .html).
+    for (sub, ext) in [("render", "svg"), ("animate", "html")] {
+        let fifo = dir.path().join(format!("fifo.{ext}"));
+        assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+        let dangling = dir.path().join(format!("dangling.{ext}"));
+        std::os::unix::fs::symlink(dir.path().join("nothing"), &dangling).unwrap();
+        let folder = dir.path().join(format!("folder.{ext}"));
+        std::fs::create_dir(&folder).unwrap();
+        for (target, why) in [
+            (&fifo, "is a FIFO, not a regular file"),
+            (&dangling, "symbolic link to nothing"),
+            (&folder, "is a folder, not a regular file"),
+        ] {
             cargo_bin_cmd!("benchdragon")
                 .args([sub, scene.to_str().unwrap(), "-o", target.to_str().unwrap()])
                 .assert()
@@ -154,11 +155,11 @@ fn render_and_animate_write_through_links_and_refuse_fifos_folders_and_dangling_
                 .stderr(predicate::str::contains(why))
                 .stderr(predicate::str::contains("panicked").not());
         }
+        use std::os::unix::fs::FileTypeExt as _;
+        assert!(fifo.symlink_metadata().unwrap().file_type().is_fifo());
+        assert!(dangling.symlink_metadata().unwrap().file_type().is_symlink());
+        assert!(folder.is_dir());
     }
-    use std::os::unix::fs::FileTypeExt as _;
-    assert!(fifo.symlink_metadata().unwrap().file_type().is_fifo());
-    assert!(dangling.symlink_metadata().unwrap().file_type().is_symlink());
-    assert!(folder.is_dir());
     assert!(!dir.path().join("nothing").exists());
 }
 
