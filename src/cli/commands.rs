@@ -9,9 +9,8 @@ use crate::numeric::readable;
 use crate::output::{
     analytic_check_warning, animation_html, check_name, check_out_folder, comparison_files, contact_disagreement,
     dragon_picture, human_comparison, human_summary, json_value, output_file_target, report_animation, scene_files,
-    summary_json,
-    table_contact_warning, write_file_atomic, write_report, write_reports, Animation, AnimationModel, DragonPicture,
-    FileOptions, ImageFormat, ReportFolder, DEFAULT_PICTURE_SIZE,
+    summary_json, table_contact_warning, write_file_atomic, write_report, write_reports, Animation, AnimationModel,
+    DragonPicture, FileOptions, ImageFormat, ReportFolder, DEFAULT_PICTURE_SIZE,
 };
 use crate::run::{check_engine_cost, compare_scene, run_analytic, state_at};
 use crate::scene::{load_scene, read_scene_file, Override, Scene};
