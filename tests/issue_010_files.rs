@@ -121,7 +121,14 @@ fn two_scenes_with_one_stem_are_refused_naming_both() {
 fn render_and_animate_write_through_links_and_refuse_fifos_folders_and_dangling_links() {
     let dir = tempfile::tempdir().unwrap();
     let scene = write_scene(dir.path(), "s.ron", &tiny("s"));
-    let real = write_scene(dir.path(), "real.html", "old");
+    // The page the link points to is one the tool wrote (a person's own
+    // file is refused: see the next test).
+    let real = dir.path().join("real.html");
+    cargo_bin_cmd!("benchdragon")
+        .args(["animate", scene.to_str().unwrap(), "-o", real.to_str().unwrap()])
+        .assert()
+        .success();
+    let first = std::fs::read_to_string(&real).unwrap();
     let link = dir.path().join("link.html");
     std::os::unix::fs::symlink(&real, &link).unwrap();
     cargo_bin_cmd!("benchdragon")
@@ -132,7 +139,7 @@ fn render_and_animate_write_through_links_and_refuse_fifos_folders_and_dangling_
         link.symlink_metadata().unwrap().file_type().is_symlink(),
         "the link was replaced"
     );
-    assert!(std::fs::read_to_string(&real).unwrap().contains("<html"));
+    assert_eq!(std::fs::read_to_string(&real).unwrap(), first);
 
     // Each command's own kind of name (animate -o must end in .html).
     for (sub, ext) in [("render", "svg"), ("animate", "html")] {
@@ -161,6 +168,42 @@ fn render_and_animate_write_through_links_and_refuse_fifos_folders_and_dangling_
         assert!(folder.is_dir());
     }
     assert!(!dir.path().join("nothing").exists());
+}
+
+/// `render -o` and `animate -o` replace a file only if the tool wrote it
+/// and nobody changed it since: a person's own page, or the tool's page
+/// edited by hand, is left as it is, with an error naming it.
+#[test]
+fn render_and_animate_replace_only_files_they_wrote_unchanged() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write_scene(dir.path(), "s.ron", &tiny("s"));
+    for (sub, name) in [("animate", "index.html"), ("render", "picture.svg")] {
+        let mine = write_scene(dir.path(), name, "a person's own file");
+        let attempt = || {
+            cargo_bin_cmd!("benchdragon")
+                .args([sub, scene.to_str().unwrap(), "-o", mine.to_str().unwrap()])
+                .assert()
+        };
+        attempt()
+            .code(1)
+            .stderr(predicate::str::contains("--out"))
+            .stderr(predicate::str::contains(name))
+            .stderr(predicate::str::contains("did not write"))
+            .stderr(predicate::str::contains("panicked").not());
+        assert_eq!(std::fs::read_to_string(&mine).unwrap(), "a person's own file");
+        // Once removed, the tool writes it, and may write it again.
+        std::fs::remove_file(&mine).unwrap();
+        attempt().success();
+        let written = std::fs::read(&mine).unwrap();
+        attempt().success();
+        assert_eq!(std::fs::read(&mine).unwrap(), written);
+        // Edited by hand, it is the person's again.
+        let mut edited = written.clone();
+        edited.extend_from_slice(b"\n<!-- my note -->\n");
+        std::fs::write(&mine, &edited).unwrap();
+        attempt().code(1).stderr(predicate::str::contains("changed since"));
+        assert_eq!(std::fs::read(&mine).unwrap(), edited);
+    }
 }
 
 #[test]

@@ -9,7 +9,7 @@ use crate::numeric::readable;
 use crate::output::{
     analytic_check_warning, animation_html, check_name, check_out_folder, comparison_files, contact_disagreement,
     dragon_picture, human_comparison, human_summary, json_value, output_file_target, report_animation, scene_files,
-    summary_json, table_contact_warning, write_file_atomic, write_report, write_reports, Animation, AnimationModel,
+    summary_json, table_contact_warning, write_output_file, write_report, write_reports, Animation, AnimationModel,
     DragonPicture, FileOptions, ImageFormat, ReportFolder, DEFAULT_PICTURE_SIZE,
 };
 use crate::run::{check_engine_cost, compare_scene, run_analytic, state_at};
@@ -164,7 +164,7 @@ pub(super) fn render(scene: &Path, time: Option<f64>, out: &Path) -> anyhow::Res
         ..DragonPicture::new(&scene.dragon, &state)
     };
     let bytes = dragon_picture(&picture, format, DEFAULT_PICTURE_SIZE).context("drawing the picture")?;
-    write_file_atomic(out, &bytes).context("writing the picture")?;
+    write_output_file(out, &bytes).context("writing the picture")?;
     eprintln!("t = {} s drawn to {}", state.t, out.display());
     Ok(())
 }
@@ -191,7 +191,7 @@ pub(super) fn animate(scene: &Path, out: &Path, engine: bool) -> anyhow::Result<
         report_animation(&report, Some(scene.path.as_ref()))
     }
     .context("making the animation")?;
-    write_file_atomic(out, html.as_bytes()).context("writing the animation")?;
+    write_output_file(out, html.as_bytes()).context("writing the animation")?;
     eprintln!("{} samples animated in {}", report.states.len(), out.display());
     Ok(())
 }

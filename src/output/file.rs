@@ -11,6 +11,12 @@
 //! - A file the command reads (the scene) is refused ([`output_file_target`]):
 //!   compared as canonical paths, so `./s.html`, `dir/../s.html` and a link
 //!   to the scene are all the scene.
+//! - An existing file is replaced only if this tool wrote it and it has not
+//!   changed since: [`write_output_file`] keeps, beside each file it writes,
+//!   a hidden record `.<name>.sha256` of the bytes written, and
+//!   [`output_file_target`] refuses a file whose bytes do not match its
+//!   record (a person's own `index.html`, a page edited by hand, a file
+//!   from before the records).
 
 use super::dir::{io, kind, OutputError};
 use std::path::{Path, PathBuf};
@@ -71,7 +77,8 @@ pub fn file_target(path: &Path) -> Result<PathBuf, OutputError> {
 /// the scene): the target and each input are compared as canonical paths,
 /// so a name that reaches the scene by `..`, `.` or a symbolic link is the
 /// scene. An input that cannot be resolved (missing) is no file to protect;
-/// a target that does not exist yet is none of them.
+/// a target that does not exist yet is none of them. An existing target
+/// must be one [`write_output_file`] wrote, unchanged since.
 pub fn output_file_target(path: &Path, inputs: &[&Path]) -> Result<PathBuf, OutputError> {
     let target = file_target(path)?;
     let Ok(written) = std::fs::canonicalize(&target) else {
@@ -85,7 +92,68 @@ pub fn output_file_target(path: &Path, inputs: &[&Path]) -> Result<PathBuf, Outp
             });
         }
     }
+    if !written_here(&target) {
+        return Err(OutputError::NotOurs {
+            path: path.to_path_buf(),
+            why: "is a file this tool did not write, or one changed since it wrote it (no record of its bytes \
+                  beside it)"
+                .into(),
+        });
+    }
     Ok(target)
+}
+
+/// Where the record of the file `target` is: `.<name>.sha256` beside it.
+fn record_path(target: &Path) -> Option<PathBuf> {
+    let name = target.file_name()?.to_str()?;
+    Some(parent(target).join(format!(".{name}.sha256")))
+}
+
+/// Longest record read (bytes): a SHA-256 in hex and a newline.
+const RECORD_BYTES: u64 = 65;
+
+/// The SHA-256 of `bytes`, in lowercase hex.
+fn sha256_hex(bytes: &[u8]) -> String {
+    use sha2::Digest as _;
+    sha2::Sha256::digest(bytes).iter().map(|b| format!("{b:02x}")).collect()
+}
+
+/// Whether the existing regular file `target` is one this tool wrote, as
+/// written: its record names the SHA-256 of its present bytes. Reads the
+/// file (an output of a few megabytes).
+fn written_here(target: &Path) -> bool {
+    let Some(record) = record_path(target) else {
+        return false;
+    };
+    let Ok(meta) = record.symlink_metadata() else {
+        return false;
+    };
+    if !meta.is_file() || meta.len() > RECORD_BYTES {
+        return false;
+    }
+    let (Ok(hash), Ok(bytes)) = (std::fs::read_to_string(&record), std::fs::read(target)) else {
+        return false;
+    };
+    hash.trim() == sha256_hex(&bytes)
+}
+
+/// Writes the file the user named, as [`write_file_atomic`] does, and then
+/// its record (see the module doc), so that the next command may replace
+/// it. Call [`output_file_target`] before any work.
+pub fn write_output_file(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
+    write_file_atomic(path, bytes)?;
+    let target = file_target(path)?;
+    let Some(record) = record_path(&target) else {
+        return Ok(());
+    };
+    // Something at the record's name that is not a regular file is left
+    // alone; the file is then not replaced next time.
+    if record.symlink_metadata().is_ok_and(|m| !m.is_file()) {
+        return Ok(());
+    }
+    let mut hash = sha256_hex(bytes);
+    hash.push('\n');
+    write_file_atomic(&record, hash.as_bytes())
 }
 
 /// The folder `path` is in (`.` for a bare name).

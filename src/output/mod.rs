@@ -41,7 +41,7 @@ pub use self::figures::{
     EnginePitchVerdict, EngineRunFigures, FastestPassageFigures, GridPeak, MaxHeadSpeedFigures, MinPitchFigures,
     SCurveFigures, ScanRow, ShorteningFigures, StudyFigures, SweepFigures, TurnaroundDesignFigures, TurnaroundFigures,
 };
-pub use self::file::{file_target, output_file_target, write_file_atomic};
+pub use self::file::{file_target, output_file_target, write_file_atomic, write_output_file};
 pub use self::files::{report_files, scene_files, FileOptions, FilesError};
 pub use self::head_profile::HeadProfileSummary;
 pub use self::loads::{loads_csv, loads_summary, loads_text, side_name};
