@@ -40,8 +40,10 @@ pub struct ContactOptions {
     pub max_step: Second,
     /// Accuracy of the contact time (s) (default: `1e-11`).
     pub time_tol: Second,
-    /// Cap on certified intervals (default: `1_000_000`); reaching it is
-    /// [`ModelError::SearchLimit`].
+    /// Cap on intervals tried, certified or shortened and tried again
+    /// (default: `1_000_000`); reaching it is [`ModelError::SearchLimit`].
+    /// Each try is one chain placement and the certification of the pairs
+    /// near, so this bounds the search's work.
     pub max_steps: usize,
     /// Whether to certify only the pairs the chain's shift symmetry leaves,
     /// once it applies (default: `true`); see the `shift` module. Off, every
@@ -353,6 +355,7 @@ pub fn first_contact(model: &AnalyticModel<'_>, opts: ContactOptions) -> Result<
         forward: opts.shift_symmetry && model.head.constant_speed().is_some_and(|v| v > 0.0),
         window_passed: false,
         steps: 0,
+        tries: 0,
     };
     search.cur.build(model, opts.t_start, None)?;
     if let Some(c) = search.contact_at_start() {
@@ -361,7 +364,7 @@ pub fn first_contact(model: &AnalyticModel<'_>, opts: ContactOptions) -> Result<
     let start_state = search.cur.state.clone();
     let mut t = opts.t_start;
     let mut h = opts.max_step;
-    while search.steps < opts.max_steps {
+    loop {
         if t >= opts.t_end {
             return Ok(None);
         }
@@ -369,7 +372,9 @@ pub fn first_contact(model: &AnalyticModel<'_>, opts: ContactOptions) -> Result<
         let next_step = match search.step(t, &mut h)? {
             Some(StepOutcome::Apart(next_step)) => next_step,
             Some(StepOutcome::Contact(c)) => return Ok(Some(c)),
-            None => break,
+            // 200 tries did not certify the interval: the motion is too
+            // irregular here, whatever the work left.
+            None => return Err(ModelError::SearchStalled { t, steps: search.steps }),
         };
         let h_next = (GROWTH * h).min(next_step);
         std::mem::swap(&mut search.cur, &mut search.next);
@@ -380,7 +385,6 @@ pub fn first_contact(model: &AnalyticModel<'_>, opts: ContactOptions) -> Result<
         search.window_passed = search.window_passed || search.symmetry.window_passed(&start_state, &search.cur.state);
         search.steps += 1;
     }
-    Err(ModelError::SearchLimit { t, steps: search.steps })
 }
 
 /// What one step of the search found.
@@ -406,7 +410,12 @@ struct Search<'m, 'a> {
     symmetry: ShiftSymmetry,
     forward: bool,
     window_passed: bool,
+    /// Intervals certified.
     steps: usize,
+    /// Intervals tried (each a chain placement at its end and the
+    /// certification of the pairs near): the work [`ContactOptions::max_steps`]
+    /// bounds.
+    tries: usize,
 }
 
 impl Search<'_, '_> {
@@ -430,6 +439,10 @@ impl Search<'_, '_> {
     fn step(&mut self, t: Second, h: &mut Second) -> Result<Option<StepOutcome>, ModelError> {
         let (model, opts) = (self.model, self.opts);
         for _ in 0..200 {
+            if self.tries >= opts.max_steps {
+                return Err(ModelError::SearchLimit { t, steps: self.steps });
+            }
+            self.tries += 1;
             let t_new = t + *h;
             let warm = if self.have_prev {
                 super::model::extrapolate(&self.prev_state, &self.cur.state, t_new, &mut self.guess);

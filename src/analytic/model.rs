@@ -36,12 +36,12 @@ pub enum ModelError {
         /// Intervals certified.
         steps: usize,
     },
-    /// The contact search took the most certified intervals it was given
+    /// The contact search tried the most intervals it was given
     /// ([`super::ContactOptions::max_steps`]) before reaching its end: a
     /// work limit, not a failure of the method.
     #[error(
-        "the contact search reached its work limit at t = {t} s: {steps} certified intervals, the most allowed \
-         for this dragon; search a shorter span or use a smaller dragon"
+        "the contact search reached its work limit at t = {t} s, after {steps} certified intervals (the intervals \
+         it may try for this dragon, certified or shortened); search a shorter span or use a smaller dragon"
     )]
     SearchLimit {
         /// Time reached (s).

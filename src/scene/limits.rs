@@ -61,19 +61,21 @@ pub const MAX_ENGINE_BOARD_STEPS: f64 = 2e8;
 /// to about 15 s.
 pub const MAX_SHORTENING_WORK: f64 = 1e7;
 
-/// Largest contact search (certified intervals × handles) of one run: a
+/// Largest contact search (intervals tried × handles) of one run: a
 /// `FirstContact` study's, or the one over a `Trajectory` or `Turnaround`
-/// table's span. An interval costs about 0.17 µs per handle (question 2's
+/// table's span. An interval tried costs about 0.17 µs per handle (one
+/// chain placement and the certificates of the pairs near: question 2's
 /// 206 intervals of 224 handles take 8.3 ms; 49,925 intervals of 2,003
-/// handles on a circle took 16.4 s of CPU), so this bounds a search to
+/// handles on a clear circle, 16.4 s of CPU), so this bounds a search to
 /// about 5 s: 133,900 intervals of question 1's dragon, which at the
-/// longest interval, 2 s, is three days of motion. The search counts its
-/// intervals as it goes, so the bound holds however the motion makes it
-/// halve them; see [`contact_intervals`].
+/// longest interval, 2 s, is three days of motion. Every interval tried
+/// counts, certified or shortened and tried again, so no motion can make
+/// the search run much longer (a try's certificates are bounded by the
+/// pairs near, found in linear time); see [`contact_intervals`].
 pub const MAX_CONTACT_WORK: f64 = 3e7;
 
-/// The most certified intervals a contact search of a dragon of `handles`
-/// handles may take ([`MAX_CONTACT_WORK`] / handles, at least 100, at most
+/// The most intervals a contact search of a dragon of `handles` handles
+/// may try ([`MAX_CONTACT_WORK`] / handles, at least 100, at most
 /// the search's own cap of a million).
 pub fn contact_intervals(handles: usize) -> usize {
     ((MAX_CONTACT_WORK / handles.max(1) as f64) as usize).clamp(100, 1_000_000)
@@ -297,7 +299,7 @@ pub(crate) fn time_step(step: Second, t_start: Second, t_end: Second) -> Result<
             "time.step",
             format!(
                 "a step of {} s is below the resolution of times up to |t| = {} s: at least {TIME_RESOLUTION:e} \
-                 × |t| = {least:.2e} s, else double precision places the samples unevenly or as one time \
+                 × |t| = {least:e} s, else double precision places the samples unevenly or as one time \
                  (time.start + step = {} s)",
                 readable(step),
                 readable(t),
