@@ -136,7 +136,7 @@ fn a_step_the_times_cannot_resolve_is_refused() {
         &[
             "bad.ron:7:",
             "field `time.step`: a step of 1 s is below the resolution of times",
-            "at least 1e-12 × |t| = 1.00e4 s",
+            "at least 1e-12 × |t| = 1.000000000000001e4 s",
             "(time.start + step = 1e16 s)",
         ],
     );
@@ -146,7 +146,11 @@ fn a_step_the_times_cannot_resolve_is_refused() {
             "time: (start: 0.0, end: 10.0, step: 1.0)",
             "time: (start: 1e6, end: 1000000.000001, step: 1e-7)",
         ),
-        &["bad.ron:7:", "field `time.step`", "at least 1e-12 × |t| = 1.00e-6 s"],
+        &[
+            "bad.ron:7:",
+            "field `time.step`",
+            "at least 1e-12 × |t| = 1.000000000001e-6 s",
+        ],
     );
 }
 
@@ -387,6 +391,7 @@ fn a_name_svg_cannot_hold_is_refused_and_every_svg_written_is_xml() {
         ("del.ron", r#"name: "bad\u{7f}","#),
         ("tab.ron", r#"name: "one\ttwo","#),
         ("nonchar.ron", r#"name: "x\u{fffe}","#),
+        ("linesep.ron", r#"name: "a\u{2028}b","#),
         ("stem\u{1b}[31m.ron", ""),
     ] {
         let text = pictures.replace(r#"name: "tiny","#, name);

@@ -175,3 +175,18 @@ fn a_contact_study_past_its_work_limit_fails_at_the_span() {
         );
     assert!(!out.join("long_contact").exists(), "no partial folder");
 }
+
+/// A span that the last interval the limit allows just reaches is searched
+/// whole: no warning, `first_contact` null.
+#[test]
+fn a_span_the_last_allowed_interval_reaches_is_searched_whole() {
+    let end = 2 * LONG_CIRCLE_INTERVALS;
+    let text = LONG_CIRCLE.replace("STUDY", "Trajectory(report_times: [0.0])").replace(
+        "end: 34000.0, step: 500.0",
+        &format!("end: {end}.0, step: {LONG_CIRCLE_INTERVALS}.0"),
+    );
+    assert!(text.contains(&format!("end: {end}.0")));
+    let (summary, stderr) = run("long_circle", &text, &[]);
+    assert!(summary["first_contact"].is_null(), "{}", summary["first_contact"]);
+    assert!(!stderr.contains("warning"), "{stderr}");
+}

@@ -90,14 +90,33 @@ pub fn locate(path: &dyn Path, analytic: &[ChainState], row: &ComparisonRow, err
 
 /// The states of `analytic` and `engine` at the instants both hold (times
 /// within 1e-9 s), in `analytic`'s order: what [`compare_states`] compares.
+/// Each analytic state is paired with the first engine state within 1e-9 s
+/// of it. Both lists sorted by time (as every run's are) are merged in one
+/// pass; otherwise each analytic state looks through all of `engine`.
 pub fn common_states(analytic: &[ChainState], engine: &[ChainState]) -> (Vec<ChainState>, Vec<ChainState>) {
+    const SAME: f64 = 1e-9;
+    let sorted = |v: &[ChainState]| v.windows(2).all(|w| w[0].t <= w[1].t);
+    if !(sorted(analytic) && sorted(engine)) {
+        return analytic
+            .iter()
+            .filter_map(|a| {
+                engine
+                    .iter()
+                    .find(|e| (e.t - a.t).abs() < SAME)
+                    .map(|e| (a.clone(), e.clone()))
+            })
+            .unzip();
+    }
+    let mut j = 0;
     analytic
         .iter()
         .filter_map(|a| {
-            engine
-                .iter()
-                .find(|e| (e.t - a.t).abs() < 1e-9)
-                .map(|e| (a.clone(), e.clone()))
+            // Engine states at least SAME before `a` match no later state.
+            while j < engine.len() && a.t - engine[j].t >= SAME {
+                j += 1;
+            }
+            let e = engine.get(j)?;
+            ((e.t - a.t).abs() < SAME).then(|| (a.clone(), e.clone()))
         })
         .unzip()
 }
@@ -168,6 +187,42 @@ mod tests {
             tangent: vec![Default::default(); xs.len()],
             speed: speeds.to_vec(),
         }
+    }
+
+    /// The one-pass merge pairs the same states as looking each one up:
+    /// missing instants on either side, times within 1e-9 s, a repeated
+    /// engine time (the first is taken), and unsorted lists.
+    #[test]
+    fn the_merge_pairs_what_a_lookup_pairs() {
+        let st = |t: f64, x: f64| state(t, &[x], &[1.0]);
+        let lookup = |a: &[ChainState], e: &[ChainState]| -> Vec<(f64, f64)> {
+            a.iter()
+                .filter_map(|a| {
+                    e.iter()
+                        .find(|e| (e.t - a.t).abs() < 1e-9)
+                        .map(|e| (a.t, e.position[0].x))
+                })
+                .collect()
+        };
+        let pairs = |(a, e): (Vec<ChainState>, Vec<ChainState>)| -> Vec<(f64, f64)> {
+            a.iter().zip(&e).map(|(a, e)| (a.t, e.position[0].x)).collect()
+        };
+        let analytic = [st(0.0, 0.0), st(1.0, 0.0), st(2.0, 0.0), st(3.0, 0.0), st(5.0, 0.0)];
+        let engine = [
+            st(-1.0, 9.0),
+            st(1.0 + 5e-10, 1.0),
+            st(2.0 - 5e-10, 2.0),
+            st(2.0, 2.5),
+            st(4.0, 4.0),
+            st(5.0 + 2e-9, 5.0),
+        ];
+        let merged = pairs(common_states(&analytic, &engine));
+        assert_eq!(merged, lookup(&analytic, &engine));
+        assert_eq!(merged, vec![(1.0, 1.0), (2.0, 2.0)]);
+        let mut shuffled = engine.to_vec();
+        shuffled.reverse();
+        assert_eq!(pairs(common_states(&analytic, &shuffled)), lookup(&analytic, &shuffled));
+        assert!(common_states(&analytic, &[]).0.is_empty());
     }
 
     #[test]

@@ -92,68 +92,149 @@ pub fn output_file_target(path: &Path, inputs: &[&Path]) -> Result<PathBuf, Outp
             });
         }
     }
-    if !written_here(&target) {
-        return Err(OutputError::NotOurs {
-            path: path.to_path_buf(),
-            why: "is a file this tool did not write, or one changed since it wrote it (no record of its bytes \
-                  beside it)"
-                .into(),
-        });
+    if target.exists() {
+        if let Some(why) = not_written_here(&target) {
+            return Err(OutputError::NotOurs {
+                path: path.to_path_buf(),
+                why: format!("is a file this tool did not write, or one changed since it wrote it: it {why}"),
+            });
+        }
     }
+    record_writable(path, &target)?;
     Ok(target)
 }
 
 /// Where the record of the file `target` is: `.<name>.sha256` beside it.
 fn record_path(target: &Path) -> Option<PathBuf> {
-    let name = target.file_name()?.to_str()?;
-    Some(parent(target).join(format!(".{name}.sha256")))
+    let mut name = std::ffi::OsString::from(".");
+    name.push(target.file_name()?);
+    name.push(".sha256");
+    Some(parent(target).join(name))
 }
 
-/// Longest record read (bytes): a SHA-256 in hex and a newline.
-const RECORD_BYTES: u64 = 65;
+/// Longest file name a record may have (bytes): the usual `NAME_MAX`.
+const MAX_RECORD_NAME: usize = 255;
+
+/// Longest record read (bytes): a SHA-256 in hex, a space, a byte count
+/// and a newline.
+const RECORD_BYTES: u64 = 128;
+
+/// `digest` in lowercase hex.
+fn hex(digest: impl AsRef<[u8]>) -> String {
+    digest.as_ref().iter().map(|b| format!("{b:02x}")).collect()
+}
 
 /// The SHA-256 of `bytes`, in lowercase hex.
 fn sha256_hex(bytes: &[u8]) -> String {
     use sha2::Digest as _;
-    sha2::Sha256::digest(bytes).iter().map(|b| format!("{b:02x}")).collect()
+    hex(sha2::Sha256::digest(bytes))
 }
 
-/// Whether the existing regular file `target` is one this tool wrote, as
-/// written: its record names the SHA-256 of its present bytes. Reads the
-/// file (an output of a few megabytes).
-fn written_here(target: &Path) -> bool {
+/// The record of `bytes`: `<sha256 hex> <length>`.
+fn record_line(bytes: &[u8]) -> String {
+    format!("{} {}\n", sha256_hex(bytes), bytes.len())
+}
+
+/// Why the existing regular file `target` is not one this tool wrote as
+/// written, or `None` if it is: its record must be a regular file of a
+/// SHA-256 and a length, the length the file's, and the SHA-256 that of
+/// its bytes. The file is hashed only when its length matches, streamed,
+/// so the check's memory is constant and its time that of reading a file
+/// the tool wrote.
+fn not_written_here(target: &Path) -> Option<String> {
     let Some(record) = record_path(target) else {
-        return false;
+        return Some("has no name a record can stand beside".into());
     };
-    let Ok(meta) = record.symlink_metadata() else {
-        return false;
+    let shown = record
+        .file_name()
+        .map_or(String::new(), |n| n.to_string_lossy().into_owned());
+    let meta = match record.symlink_metadata() {
+        Ok(m) => m,
+        Err(_) => {
+            return Some(format!(
+                "has no record of the bytes this tool wrote ({shown} beside it)"
+            ))
+        }
     };
-    if !meta.is_file() || meta.len() > RECORD_BYTES {
-        return false;
+    if !meta.is_file() {
+        return Some(format!(
+            "has a record {shown} that is {}, not a regular file",
+            kind(&meta)
+        ));
     }
-    let (Ok(hash), Ok(bytes)) = (std::fs::read_to_string(&record), std::fs::read(target)) else {
-        return false;
+    if meta.len() > RECORD_BYTES {
+        return Some(format!("has a record {shown} that is not one this tool writes"));
+    }
+    let text = std::fs::read_to_string(&record).unwrap_or_default();
+    let parsed = text.trim_end().split_once(' ').and_then(|(hash, len)| {
+        let ok = hash.len() == 64 && hash.bytes().all(|c| c.is_ascii_digit() || (b'a'..=b'f').contains(&c));
+        ok.then_some(hash).zip(len.parse::<u64>().ok())
+    });
+    let Some((hash, len)) = parsed else {
+        return Some(format!("has a record {shown} that is not one this tool writes"));
     };
-    hash.trim() == sha256_hex(&bytes)
+    let changed = || {
+        Some(format!(
+            "was changed since this tool wrote it (its bytes differ from {shown})"
+        ))
+    };
+    if std::fs::metadata(target).map(|m| m.len()).ok() != Some(len) {
+        return changed();
+    }
+    let Ok(mut file) = std::fs::File::open(target) else {
+        return changed();
+    };
+    use sha2::Digest as _;
+    let mut hasher = sha2::Sha256::new();
+    if std::io::copy(&mut file, &mut hasher).is_err() {
+        return changed();
+    }
+    if hex(hasher.finalize()) != hash {
+        return changed();
+    }
+    None
+}
+
+/// Refuses a record name that something other than a regular file holds:
+/// the record could not be written, and the file would then be refused
+/// next time.
+fn record_writable(path: &Path, target: &Path) -> Result<(), OutputError> {
+    let Some(record) = record_path(target) else {
+        return Ok(());
+    };
+    if record.file_name().map_or(0, |n| n.len()) > MAX_RECORD_NAME {
+        return Err(OutputError::NotOurs {
+            path: path.to_path_buf(),
+            why: format!(
+                "has a name too long for its record beside it (.<name>.sha256 must fit in {MAX_RECORD_NAME} \
+                 bytes); give a shorter name"
+            ),
+        });
+    }
+    match record.symlink_metadata() {
+        Ok(m) if !m.is_file() => Err(OutputError::NotOurs {
+            path: path.to_path_buf(),
+            why: format!(
+                "cannot have its record {} written beside it: that is {}, not a regular file",
+                record.display(),
+                kind(&m)
+            ),
+        }),
+        _ => Ok(()),
+    }
 }
 
 /// Writes the file the user named, as [`write_file_atomic`] does, and then
 /// its record (see the module doc), so that the next command may replace
 /// it. Call [`output_file_target`] before any work.
 pub fn write_output_file(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
-    write_file_atomic(path, bytes)?;
     let target = file_target(path)?;
-    let Some(record) = record_path(&target) else {
-        return Ok(());
-    };
-    // Something at the record's name that is not a regular file is left
-    // alone; the file is then not replaced next time.
-    if record.symlink_metadata().is_ok_and(|m| !m.is_file()) {
-        return Ok(());
+    record_writable(path, &target)?;
+    write_file_atomic(path, bytes)?;
+    match record_path(&target) {
+        Some(record) => write_file_atomic(&record, record_line(bytes).as_bytes()),
+        None => Ok(()),
     }
-    let mut hash = sha256_hex(bytes);
-    hash.push('\n');
-    write_file_atomic(&record, hash.as_bytes())
 }
 
 /// The folder `path` is in (`.` for a bare name).
@@ -241,8 +322,45 @@ mod tests {
         }
         let other = dir.path().join("page.html");
         assert_eq!(output_file_target(&other, &[&scene]).unwrap(), other);
-        std::fs::write(&other, b"old").unwrap();
+        write_output_file(&other, b"old").unwrap();
         assert_eq!(output_file_target(&other, &[&scene]).unwrap(), other);
         assert_eq!(std::fs::read(&scene).unwrap(), b"Scene()");
+    }
+
+    /// Each reason a file is not the tool's, said as it is; and a record
+    /// name held by something else is refused before the file is written.
+    #[test]
+    fn a_file_is_replaced_only_as_the_tool_wrote_it() {
+        let dir = tempfile::tempdir().unwrap();
+        let page = dir.path().join("p.html");
+        let record = dir.path().join(".p.html.sha256");
+        let refused = |why: &str| {
+            let e = output_file_target(&page, &[]).unwrap_err().to_string();
+            assert!(e.contains(why), "{e}");
+        };
+        std::fs::write(&page, b"mine").unwrap();
+        refused("has no record");
+        std::fs::write(&record, b"00").unwrap();
+        refused("not one this tool writes");
+        std::fs::remove_file(&page).unwrap();
+        write_output_file(&page, b"written").unwrap();
+        assert_eq!(
+            std::fs::read_to_string(&record).unwrap(),
+            format!("{} 7\n", sha256_hex(b"written"))
+        );
+        assert!(output_file_target(&page, &[]).is_ok());
+        std::fs::write(&page, b"WRITTEN").unwrap();
+        refused("was changed since");
+        std::fs::write(&page, b"written, then more").unwrap();
+        refused("was changed since");
+        std::fs::remove_file(&record).unwrap();
+        std::fs::create_dir(&record).unwrap();
+        refused("is a folder, not a regular file");
+        // A new file whose record name is taken is not written at all.
+        let fresh = dir.path().join("q.html");
+        std::fs::create_dir(dir.path().join(".q.html.sha256")).unwrap();
+        let e = write_output_file(&fresh, b"x").unwrap_err().to_string();
+        assert!(e.contains("cannot have its record"), "{e}");
+        assert!(!fresh.exists());
     }
 }

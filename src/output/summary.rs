@@ -8,7 +8,9 @@ use std::fmt::Write as _;
 /// The summary as JSON: `scene`, `study`, `model`, `report` rows and, for a
 /// contact study, `collision_time` (s) and `colliding_boards` (from 1),
 /// for a table of free motion (`Trajectory`, `Turnaround`) `first_contact`
-/// (`{"t": s, "boards": [from 1, from 1], "at_start": bool}` or `null`),
+/// (`{"t": s, "boards": [from 1, from 1], "at_start": bool}`, `null` when
+/// none touch, or `{"t": null, "searched_to": s, "intervals": n, "stopped":
+/// "work_limit" | "stalled"}` when the search stopped before the span's end),
 /// then the study's figures and the engine's, by their names, and for an
 /// engine run that samples a trajectory `analytic_check` (its samples
 /// against the analytic model's: `max_position_error`,

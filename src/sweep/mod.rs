@@ -43,8 +43,8 @@ pub struct SweepPoint {
     pub values: Vec<(String, f64)>,
     /// First contact time (s): a contact study's, or for a `Trajectory` or
     /// `Turnaround` table the first contact its span's search found (`None`
-    /// also where that search stopped at its work limit, see
-    /// [`crate::output::TableContact::Unsettled`]).
+    /// also where that search stopped early, at its work limit or stalled,
+    /// see [`crate::output::TableContact::Unsettled`]).
     pub collision_time: Option<Second>,
     /// The touching boards (0-based; `sweep.csv` numbers them from 1), with
     /// `collision_time`.

@@ -140,7 +140,8 @@ impl Checker<'_> {
 
     /// The scene's title, `name` or else the file's `stem`: one line of
     /// text with no control character (U+0000–U+001F, tab and newline
-    /// included, U+007F–U+009F) and neither U+FFFE nor U+FFFF. The title
+    /// included, U+007F–U+009F), no line or paragraph separator (U+2028,
+    /// U+2029), and neither U+FFFE nor U+FFFF. The title
     /// goes into the pictures' SVG, the animation page and the summaries,
     /// and XML cannot hold most of these at all (an SVG with U+0001 in its
     /// title is not XML); a terminal acts on the rest.
@@ -149,7 +150,7 @@ impl Checker<'_> {
         if let Some((i, c)) = text
             .chars()
             .enumerate()
-            .find(|&(_, c)| c.is_control() || c == '\u{fffe}' || c == '\u{ffff}')
+            .find(|&(_, c)| c.is_control() || matches!(c, '\u{2028}' | '\u{2029}' | '\u{fffe}' | '\u{ffff}'))
         {
             let what = match name {
                 Some(_) => "the name".to_string(),
@@ -166,6 +167,8 @@ impl Checker<'_> {
                     c as u32,
                     if c.is_control() {
                         "a control character"
+                    } else if matches!(c, '\u{2028}' | '\u{2029}') {
+                        "a line or paragraph separator"
                     } else {
                         "a noncharacter"
                     },

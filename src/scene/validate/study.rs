@@ -212,7 +212,7 @@ impl Checker<'_> {
             return Err(self.err(
                 field,
                 format!(
-                    "{what} with this dragon are {work:.3e} {unit}, above the limit {limit:.0e}; \
+                    "{what} with this dragon come to {work:e} {unit}, above the limit {limit:.0e}; \
                      ask for less work or use a smaller dragon"
                 ),
             ));
@@ -316,7 +316,10 @@ impl Checker<'_> {
         let candidates = ratios.len() * entry_radii.len().max(1);
         self.work(
             "study.ratios",
-            &format!("{candidates} shortening candidates"),
+            &format!(
+                "{candidates} shortening candidate{}",
+                if candidates == 1 { "" } else { "s" }
+            ),
             candidates as f64 * (dragon.handle_count() as f64).powi(2),
             MAX_SHORTENING_WORK,
             "candidates × handles²",
