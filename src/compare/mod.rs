@@ -90,48 +90,63 @@ pub fn locate(path: &dyn Path, analytic: &[ChainState], row: &ComparisonRow, err
 
 /// The states of `analytic` and `engine` at the instants both hold (times
 /// within 1e-9 s), in `analytic`'s order: what [`compare_states`] compares.
-/// Each analytic state is paired with the first engine state within 1e-9 s
-/// of it. Both lists sorted by time (as every run's are) are merged in one
-/// pass; otherwise each analytic state looks through all of `engine`.
 pub fn common_states(analytic: &[ChainState], engine: &[ChainState]) -> (Vec<ChainState>, Vec<ChainState>) {
+    common_pairs(analytic, engine)
+        .into_iter()
+        .map(|(i, j)| (analytic[i].clone(), engine[j].clone()))
+        .unzip()
+}
+
+/// The indices `(i, j)` of the states of `analytic` and `engine` at the
+/// instants both hold (times within 1e-9 s), in `analytic`'s order: each
+/// analytic state paired with the first engine state within 1e-9 s of it.
+/// Both lists sorted by time (as every run's are) are merged in one pass;
+/// otherwise each analytic state looks through all of `engine`.
+pub fn common_pairs(analytic: &[ChainState], engine: &[ChainState]) -> Vec<(usize, usize)> {
     const SAME: f64 = 1e-9;
     let sorted = |v: &[ChainState]| v.windows(2).all(|w| w[0].t <= w[1].t);
     if !(sorted(analytic) && sorted(engine)) {
         return analytic
             .iter()
-            .filter_map(|a| {
-                engine
-                    .iter()
-                    .find(|e| (e.t - a.t).abs() < SAME)
-                    .map(|e| (a.clone(), e.clone()))
-            })
-            .unzip();
+            .enumerate()
+            .filter_map(|(i, a)| engine.iter().position(|e| (e.t - a.t).abs() < SAME).map(|j| (i, j)))
+            .collect();
     }
     let mut j = 0;
     analytic
         .iter()
-        .filter_map(|a| {
+        .enumerate()
+        .filter_map(|(i, a)| {
             // Engine states at least SAME before `a` match no later state.
             while j < engine.len() && a.t - engine[j].t >= SAME {
                 j += 1;
             }
             let e = engine.get(j)?;
-            ((e.t - a.t).abs() < SAME).then(|| (a.clone(), e.clone()))
+            ((e.t - a.t).abs() < SAME).then_some((i, j))
         })
-        .unzip()
+        .collect()
 }
 
 /// Compares `engine` against `analytic`, instant by instant (the shorter
 /// list and the common handles bound what is compared).
 pub fn compare_states(analytic: &[ChainState], engine: &[ChainState]) -> Comparison {
+    compare_pairs(analytic.iter().zip(engine), true)
+}
+
+/// Compares each pair (analytic, engine) of states at one instant; with
+/// `keep_rows` false the comparison holds no [`Comparison::rows`] (every
+/// instant × handle), only its figures, worst rows and `per_time`.
+pub fn compare_pairs<'s>(pairs: impl Iterator<Item = (&'s ChainState, &'s ChainState)>, keep_rows: bool) -> Comparison {
     let mut c = Comparison::default();
     let mut sum_sq = 0.0;
-    for (a, e) in analytic.iter().zip(engine) {
+    let mut count = 0usize;
+    for (a, e) in pairs {
         let (mut worst_p, mut worst_v) = (0.0f64, 0.0f64);
         for h in 0..a.len().min(e.len()) {
             let position_error = (a.position[h] - e.position[h]).norm();
             let speed_error = e.speed[h] - a.speed[h];
             sum_sq += position_error * position_error;
+            count += 1;
             worst_p = worst_p.max(position_error);
             worst_v = worst_v.max(speed_error.abs());
             let row = ComparisonRow {
@@ -146,14 +161,16 @@ pub fn compare_states(analytic: &[ChainState], engine: &[ChainState]) -> Compari
             if c.worst_speed.is_none_or(|w| speed_error.abs() > w.speed_error.abs()) {
                 c.worst_speed = Some(row);
             }
-            c.rows.push(row);
+            if keep_rows {
+                c.rows.push(row);
+            }
         }
         c.per_time.push((a.t, worst_p, worst_v));
         c.max_position_error = c.max_position_error.max(worst_p);
         c.max_speed_error = c.max_speed_error.max(worst_v);
     }
-    if !c.rows.is_empty() {
-        c.rms_position_error = (sum_sq / c.rows.len() as f64).sqrt();
+    if count > 0 {
+        c.rms_position_error = (sum_sq / count as f64).sqrt();
     }
     c
 }

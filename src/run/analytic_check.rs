@@ -54,7 +54,7 @@ pub(super) fn analytic_check(
             }
         }
     };
-    let errors = trajectory_errors(scene.path.as_ref(), analytic, engine);
+    let errors = trajectory_errors(scene.path.as_ref(), analytic, engine, false);
     let c = &errors.comparison;
     if c.per_time.is_empty() {
         return AnalyticCheck {

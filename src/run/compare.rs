@@ -5,7 +5,7 @@ use super::{head_motion, run_analytic, run_engine_with_progress, EngineFigures};
 use crate::analytic::{load_window_series, AnalyticModel};
 use crate::cancel::CancelToken;
 use crate::chain::{CarrierLoads, ChainState};
-use crate::compare::{common_states, compare_loads, compare_states, locate, Comparison, ErrorSite};
+use crate::compare::{common_pairs, compare_loads, compare_pairs, locate, Comparison, ErrorSite};
 use crate::engine::ringing_period;
 use crate::output::{CompareSummary, CompareSweeps, Report, StudyFigures};
 use crate::path::Path;
@@ -46,7 +46,7 @@ pub fn compare_runs(scene: &Scene, analytic: Report, engine: Report, figures: En
         comparison: c,
         max_position_error_at,
         max_speed_error_at,
-    } = trajectory_errors(scene.path.as_ref(), &analytic.states, &engine.states);
+    } = trajectory_errors(scene.path.as_ref(), &analytic.states, &engine.states, true);
     let pitch_check = match &engine.figures {
         StudyFigures::EngineMinPitch(f) => Some(f),
         _ => None,
@@ -110,17 +110,24 @@ pub(super) struct TrajectoryErrors {
 }
 
 /// The errors of `engine` against `analytic` on `path`, at the instants
-/// both hold ([`common_states`]).
-pub(super) fn trajectory_errors(path: &dyn Path, analytic: &[ChainState], engine: &[ChainState]) -> TrajectoryErrors {
-    let (a, e) = common_states(analytic, engine);
-    let comparison = compare_states(&a, &e);
+/// both hold ([`common_pairs`]), with every instant × handle's row only if
+/// `keep_rows` (`comparison.csv` needs them; the engine's self-check does
+/// not). The states are compared where they are, not copied.
+pub(super) fn trajectory_errors(
+    path: &dyn Path,
+    analytic: &[ChainState],
+    engine: &[ChainState],
+    keep_rows: bool,
+) -> TrajectoryErrors {
+    let pairs = common_pairs(analytic, engine);
+    let comparison = compare_pairs(pairs.iter().map(|&(i, j)| (&analytic[i], &engine[j])), keep_rows);
     TrajectoryErrors {
         max_position_error_at: comparison
             .worst_position
-            .and_then(|r| locate(path, &a, &r, r.position_error)),
+            .and_then(|r| locate(path, analytic, &r, r.position_error)),
         max_speed_error_at: comparison
             .worst_speed
-            .and_then(|r| locate(path, &a, &r, r.speed_error.abs())),
+            .and_then(|r| locate(path, analytic, &r, r.speed_error.abs())),
         comparison,
     }
 }
