@@ -252,3 +252,47 @@ Scene(
     assert!(e > 1.2e-4 && e < 1.4e-4, "{e:.4e} m, documented 1.3e-4 m");
     assert_eq!(v["engine_step_hz"].as_f64(), Some(60.0));
 }
+
+/// An engine that diverges (two steps a second, no path correction, the
+/// tolerances out of the way) says so, naming the handle and its predicted
+/// position; it used to print "inf m off the path, above the tolerance
+/// 0.000e0 m" (session 9's black-box review).
+#[test]
+fn a_diverging_engine_says_it_diverged() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string("scenes/q1_coil_in.ron")
+        .unwrap()
+        .replace("end: 300.0", "end: 60.0")
+        .replace(
+            "report_times: [0.0, 60.0, 120.0, 180.0, 240.0, 300.0]",
+            "report_times: [0.0, 60.0]",
+        )
+        .replace(
+            "\n)",
+            "\n    engine: (step_hz: 2.0, joint_tolerance: 1e9, path_tolerance: 1e9, path_correction: false),\n)",
+        );
+    assert!(text.contains("step_hz: 2.0") && text.contains("end: 60.0"));
+    let scene = write_scene(dir.path(), "diverge.ron", &text);
+    let out = dir.path().join("out");
+    cargo_bin_cmd!("benchdragon")
+        .args([
+            "run",
+            scene.to_str().unwrap(),
+            "--model",
+            "engine",
+            "--out",
+            out.to_str().unwrap(),
+            "-q",
+        ])
+        .assert()
+        .code(1)
+        .stderr(
+            predicate::str::contains("diverge.ron:")
+                .and(predicate::str::contains("field `engine`"))
+                .and(predicate::str::contains("the engine diverged"))
+                .and(predicate::str::contains("predicted position ("))
+                .and(predicate::str::contains("tolerance 0.000e0").not())
+                .and(predicate::str::contains("panicked").not()),
+        );
+    assert!(!out.join("diverge").exists(), "no partial folder");
+}

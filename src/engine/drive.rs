@@ -119,13 +119,13 @@ impl Driver {
             let predicted = x + v * dt + a * (0.5 * dt * dt);
             // Warm start: the current parameter moved on by the tangential speed.
             let hint = now.q[i] + v.dot(&here.dp) / here.dp.norm_squared() * dt;
-            let (q_pred, target) = project(path, predicted, hint, &path.sample(hint)).ok_or(EngineError::OffPath {
-                t,
-                board: i - 1,
-                handle: i,
-                distance: f64::INFINITY,
-                tolerance: 0.0,
-            })?;
+            let (q_pred, target) =
+                project(path, predicted, hint, &path.sample(hint)).ok_or_else(|| EngineError::LostPath {
+                    t,
+                    board: i - 1,
+                    handle: i,
+                    position: format!("({:.6e}, {:.6e}) m", predicted.x, predicted.y),
+                })?;
             self.predicted.q[i] = q_pred;
             self.predicted.at[i] = target;
             if correcting {

@@ -86,6 +86,27 @@ pub enum EngineError {
         /// Tolerance (m).
         tolerance: Meter,
     },
+    /// A handle's position predicted for the next step has no nearest
+    /// point on the path near the handle's last place (it is not finite,
+    /// or so far off that the projection finds none): the chain has
+    /// diverged.
+    #[error(
+        "at t = {t:.6} s handle {handle} (board {board}) cannot be held on the path for the next step: its \
+         predicted position {position} has no nearest point on the path near its last place; the engine \
+         diverged (a higher \
+         engine.step_hz, tighter tolerances or path_correction: true keep it on the path)"
+    )]
+    LostPath {
+        /// Time (s).
+        t: Second,
+        /// Board carrying the handle.
+        board: usize,
+        /// Handle index.
+        handle: usize,
+        /// The predicted position (m), as text (`(x, y)`; NaN or infinite
+        /// coordinates as printed).
+        position: String,
+    },
     /// A body's pose or velocity became NaN or infinite.
     #[error("at t = {t:.6} s board {board} has a non-finite {figure}")]
     NonFinite {
